@@ -1,0 +1,33 @@
+# The two commands a new user needs: `make studio` and `make test`.
+# Each target installs what it is missing first, so a fresh clone works.
+SHELL := /bin/bash
+export CHROMIUM_PATH ?= $(shell command -v chromium || command -v chromium-browser || command -v google-chrome || true)
+
+.PHONY: studio test deps chromium bless typecheck
+
+node_modules/.installed: package.json package-lock.json
+	npm ci --no-audit --no-fund
+	touch $@
+
+deps: node_modules/.installed
+
+chromium:
+	@if [ -n "$$CHROMIUM_PATH" ] && [ -x "$$CHROMIUM_PATH" ]; then :; \
+	elif command -v chromium >/dev/null 2>&1; then :; \
+	elif command -v apt-get >/dev/null 2>&1; then \
+	  echo "Chromium not found: installing Debian's chromium with apt-get"; \
+	  (apt-get install -y chromium || (apt-get update && apt-get install -y chromium)); \
+	else echo "No Chromium found. Install Chromium and set CHROMIUM_PATH=/path/to/chromium." >&2; exit 1; fi
+
+test: deps chromium
+	npx tsc -p tsconfig.json --noEmit
+	npx vitest run
+
+studio: deps
+	npx vite --config vite.config.ts --host 127.0.0.1 --port 5173 --strictPort
+
+bless: deps chromium
+	WEFT_BLESS=1 npx vitest run test/three/golden.test.ts
+
+typecheck: deps
+	npx tsc -p tsconfig.json --noEmit
