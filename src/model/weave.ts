@@ -1,0 +1,110 @@
+// Weave lookup: which yarn is on top at a uv, and where on its float the point lies.
+// Seed paper section 3.3 (alternating anisotropy between warp and weft cells) and the yarn-space
+// offsets sigma^u, sigma^v of eqs. 3-4.
+import type { WeavePattern } from './params.ts';
+
+/**
+ * Per-cell table derived from a pattern, exactly what the GPU pattern texture holds (one RGBA16UI
+ * texel a cell): [warpUp, floatStart, floatLength, 0].
+ * A float is the run of consecutive cells where the same yarn stays on top: along the column
+ * (v) for warp-up cells, along the row (u) for weft-up cells. floatStart counts the cells
+ * from the float's first cell to this one; floatLength is the run's length in cells.
+ */
+export interface WeaveTable {
+  width: number;
+  height: number;
+  /** width * height * 4 entries, cell (i, j) at (j * width + i) * 4. */
+  texels: Uint16Array;
+}
+
+export function patternSize(pattern: WeavePattern): { width: number; height: number } {
+  return { width: pattern.rows[0].length, height: pattern.rows.length };
+}
+
+export function buildWeaveTable(pattern: WeavePattern): WeaveTable {
+  const { width: W, height: H } = patternSize(pattern);
+  const up = (i: number, j: number) => pattern.rows[((j % H) + H) % H][((i % W) + W) % W] === 1;
+  const texels = new Uint16Array(W * H * 4);
+  for (let j = 0; j < H; j++) {
+    for (let i = 0; i < W; i++) {
+      const warp = up(i, j);
+      // Walk back to the float's start and forward to its end along the yarn's own direction.
+      // A yarn that stays on top through the whole repeat has a float as long as the repeat; we
+      // then start it at cell 0 (the seam is where its sigma wraps).
+      const n = warp ? H : W;
+      const same = (k: number) => (warp ? up(i, j + k) : !up(i + k, j));
+      let back = 0;
+      while (back < n - 1 && same(-(back + 1))) back++;
+      let fwd = 0;
+      while (fwd < n - 1 && same(fwd + 1)) fwd++;
+      let start = back;
+      let length = back + fwd + 1;
+      if (length > n) length = n;
+      if (length === n) start = warp ? j : i;
+      const o = (j * W + i) * 4;
+      texels[o] = warp ? 1 : 0;
+      texels[o + 1] = start;
+      texels[o + 2] = length;
+      texels[o + 3] = 0;
+    }
+  }
+  return { width: W, height: H, texels };
+}
+
+/** What the weave says about one point of the cloth. */
+export interface WeaveSample {
+  /** true: the warp yarn (running along v) is on top; false: the weft yarn (along u). */
+  warpUp: boolean;
+  /** The yarn's global index: the end (warp) or pick (weft) number, not wrapped by the repeat. */
+  yarnIndex: number;
+  /** Position along the float, in [-1, 1] from its start to its end (the seed's sigma along the yarn). */
+  sigmaAlong: number;
+  /** Position across the yarn, in [-1, 1] from one edge to the other (the seed's sigma across). */
+  sigmaAcross: number;
+  /**
+   * Position along the yarn within the cell, in [0, 1) (the seed's u_w or v_w in thread units,
+   * taken modulo one thread: the fibre phase N_xi * u_w repeats every thread for whole N_xi, and
+   * a cell-local value keeps float32 precision on huge uvs).
+   */
+  alongCoord: number;
+  /** Length of the float in cells. */
+  floatLength: number;
+}
+
+/**
+ * Weave lookup at texture coordinate uv. `threadsPerUnit` = [ends per UV unit along u,
+ * picks per UV unit along v]. Cell (i, j) holds end i and pick j; within the cell, u runs across
+ * the warp yarn and along the weft yarn.
+ */
+export function weaveLookup(table: WeaveTable, threadsPerUnit: readonly [number, number], uv: readonly [number, number]): WeaveSample {
+  const U = uv[0] * threadsPerUnit[0];
+  const V = uv[1] * threadsPerUnit[1];
+  const end = Math.floor(U);
+  const pick = Math.floor(V);
+  const fu = U - end;
+  const fv = V - pick;
+  const i = ((end % table.width) + table.width) % table.width;
+  const j = ((pick % table.height) + table.height) % table.height;
+  const o = (j * table.width + i) * 4;
+  const warpUp = table.texels[o] === 1;
+  const floatStart = table.texels[o + 1];
+  const floatLength = table.texels[o + 2];
+  const along = warpUp ? fv : fu;
+  const across = warpUp ? fu : fv;
+  return {
+    warpUp,
+    yarnIndex: warpUp ? end : pick,
+    sigmaAlong: (2 * (floatStart + along)) / floatLength - 1,
+    sigmaAcross: 2 * across - 1,
+    alongCoord: along,
+    floatLength,
+  };
+}
+
+/** Share of the repeat's cells where the warp is on top. */
+export function warpCoverage(pattern: WeavePattern): number {
+  let n = 0;
+  let warp = 0;
+  for (const row of pattern.rows) for (const c of row) { n++; warp += c; }
+  return warp / n;
+}

@@ -1,0 +1,76 @@
+// GLSL twin of src/model/fabric.ts. The material's uniforms arrive in one struct, FabricParams,
+// whose fields are the parameter schema's (src/model/params.ts) with colours in linear RGB.
+import { brdfGlsl } from './brdf.glsl.ts';
+import { weaveGlsl } from './weave.glsl.ts';
+import { yarnGlsl } from './yarn.glsl.ts';
+
+export const fabricParamsGlsl = /* glsl */ `
+struct FabricParams {
+  vec2 threadsPerUnit;
+  float exponentAlong;
+  float exponentAcross;
+  float fresnelF0;
+  float fibresPerYarn;
+  float fibreCurvature;
+  float yarnCurvature;
+  float fibreSlope;
+  vec3 warpDiffuse;
+  vec3 warpSpecular;
+  vec3 weftDiffuse;
+  vec3 weftSpecular;
+  float noiseAmount;
+};
+`;
+
+export const fabricGlsl = /* glsl */ `
+${brdfGlsl}
+${weaveGlsl}
+${yarnGlsl}
+${fabricParamsGlsl}
+
+struct YarnFrame { vec3 T; vec3 B; vec3 N; };
+
+YarnFrame yarnFrame(bool warpUp, vec3 N) {
+  vec3 t0 = warpUp ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);
+  YarnFrame fr;
+  fr.T = normalize(t0 - dot(t0, N) * N);
+  fr.B = cross(N, fr.T);
+  fr.N = N;
+  return fr;
+}
+
+vec3 yarnNormal(FabricParams p, WeaveSample s) {
+  vec2 d = yarnPerturbation(s.warpUp, s.alongCoord, s.sigmaAcross,
+                            p.fibresPerYarn, p.fibreCurvature, p.yarnCurvature, p.fibreSlope);
+  return perturbedNormal(d.x, d.y);
+}
+
+vec3 yarnBrdf(FabricParams p, WeaveSample s, vec3 N, vec3 wi, vec3 wo) {
+  if (wi.z <= 0.0 || wo.z <= 0.0) return vec3(0.0);
+  float NoL = dot(N, wi);
+  float NoV = dot(N, wo);
+  if (NoL <= 0.0 || NoV <= 0.0) return vec3(0.0);
+  YarnFrame fr = yarnFrame(s.warpUp, N);
+  vec3 H = normalize(wi + wo);
+  float NoH = dot(N, H);
+  float HoL = dot(H, wi);
+  float D = D_AshikhminShirley(NoH, dot(H, fr.T), dot(H, fr.B), p.exponentAlong, p.exponentAcross);
+  float spec = Fr_AshikhminShirley(D, HoL, NoL, NoV) * F_Schlick(p.fresnelF0, HoL) * yarnOcclusion(N);
+  float diff = Fd_AshikhminShirley(p.fresnelF0, NoL, NoV);
+  float k = yarnBrightness(p.noiseAmount, s.yarnIndex, s.warpUp);
+  vec3 kd = s.warpUp ? p.warpDiffuse : p.weftDiffuse;
+  vec3 ks = s.warpUp ? p.warpSpecular : p.weftSpecular;
+  return (kd * diff + ks * spec) * k;
+}
+
+vec3 fabricBrdf(FabricParams p, highp usampler2D weave, vec2 uv, vec3 wi, vec3 wo) {
+  WeaveSample s = weaveLookup(weave, p.threadsPerUnit, uv);
+  return yarnBrdf(p, s, yarnNormal(p, s), wi, wo);
+}
+
+vec3 evaluateFabric(FabricParams p, highp usampler2D weave, vec2 uv, vec3 wi, vec3 wo) {
+  WeaveSample s = weaveLookup(weave, p.threadsPerUnit, uv);
+  vec3 N = yarnNormal(p, s);
+  return yarnBrdf(p, s, N, wi, wo) * max(dot(N, wi), 0.0);
+}
+`;

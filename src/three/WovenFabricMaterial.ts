@@ -1,0 +1,218 @@
+// WovenFabricMaterial: the fabric model (src/model, GLSL twin in src/shaders) as a three.js
+// material that behaves like the built-in ones.
+//
+// It extends MeshStandardMaterial and swaps three's physical shading for the fabric's inside the
+// standard program, the way three's own chunks are meant to be replaced: everything else (all
+// light types and their shadows, PMREM environment maps and scene.environment, fog, tone mapping,
+// output colour space, clipping, skinning, logarithmic depth) is three's code, untouched.
+//
+//  - Direct lights: RE_Direct is redefined to RE_Direct_WovenFabric, which evaluates the fabric's
+//    Ashikhmin-Shirley BRDF in the cloth frame, exactly like the reference model.
+//  - Image-based and hemisphere light: three's physical IBL with the perturbed yarn normal, the
+//    yarn's diffuse colour, and one isotropic roughness per material derived from the exponents
+//    (iblRoughness); the yarn occlusion scales its specular like the direct specular's.
+//
+// Every fabric parameter is a uniform (or the weave texture): changing one never recompiles.
+import * as THREE from 'three';
+import { assertParams, defaultParams, mergeParams, type FabricParams } from '../model/index.ts';
+import { fabricGlsl } from '../shaders/index.ts';
+import {
+  createFabricUniformStruct,
+  iblRoughness,
+  updateWeaveTexture,
+  writeFabricUniforms,
+  type FabricUniformStruct,
+} from './fabricUniforms.ts';
+
+const vertexPars = /* glsl */ `
+#ifndef USE_TANGENT
+attribute vec4 tangent;
+#endif
+varying vec4 vFabricTangent;
+`;
+const vertexMain = /* glsl */ `
+#include <fog_vertex>
+// Cloth tangent along +u in view space; w carries the uv handedness. Geometry without a tangent
+// attribute reads (0, 0, 0, 1) and the fragment falls back to screen-space derivatives.
+vec3 fabricT = (modelViewMatrix * vec4(tangent.xyz, 0.0)).xyz;
+float fabricTl = length(fabricT);
+vFabricTangent = vec4(fabricTl > 0.0 ? fabricT / fabricTl : vec3(0.0), tangent.w);
+`;
+
+const fragmentPars = /* glsl */ `
+${fabricGlsl}
+uniform FabricParams fabric;
+uniform highp usampler2D fabricWeave;
+uniform float fabricIblRoughness;
+varying vec4 vFabricTangent;
+
+// Per-fragment fabric state, set in main() and read by RE_Direct_WovenFabric.
+vec3 fabricTu;      // cloth x (along u, the weft direction), view space
+vec3 fabricTv;      // cloth y (along v, the warp direction), view space
+vec3 fabricNg;      // cloth z (the unperturbed normal), view space
+vec3 fabricN;       // perturbed yarn normal, cloth frame
+WeaveSample fabricSample;
+
+vec3 fabricToCloth(vec3 d) {
+  return vec3(dot(d, fabricTu), dot(d, fabricTv), dot(d, fabricNg));
+}
+
+// Tangent frame from screen-space derivatives (Schueler 2013), for geometry without tangents.
+void fabricDerivativeFrame(vec3 eyePos, vec3 N, vec2 uv, out vec3 Tu, out vec3 Tv) {
+  vec3 q0 = dFdx(eyePos);
+  vec3 q1 = dFdy(eyePos);
+  vec2 st0 = dFdx(uv);
+  vec2 st1 = dFdy(uv);
+  vec3 q1perp = cross(q1, N);
+  vec3 q0perp = cross(N, q0);
+  Tu = q1perp * st0.x + q0perp * st1.x;
+  Tv = q1perp * st0.y + q0perp * st1.y;
+}
+
+void RE_Direct_WovenFabric(const in IncidentLight directLight, const in vec3 geometryPosition, const in vec3 geometryNormal,
+                           const in vec3 geometryViewDir, const in vec3 geometryClearcoatNormal,
+                           const in PhysicalMaterial material, inout ReflectedLight reflectedLight) {
+  vec3 wi = fabricToCloth(directLight.direction);
+  vec3 wo = fabricToCloth(geometryViewDir);
+  vec3 f = yarnBrdf(fabric, fabricSample, fabricN, wi, wo);
+  reflectedLight.directDiffuse += f * max(dot(fabricN, wi), 0.0) * directLight.color;
+}
+`;
+
+const fragmentSetup = /* glsl */ `
+#include <lights_physical_fragment>
+{
+  // The cloth frame in view space: geometric normal, tangent along u, bitangent along v.
+  fabricNg = normalize(normal);
+  vec3 Tu;
+  vec3 Tv;
+  if (dot(vFabricTangent.xyz, vFabricTangent.xyz) > 0.25) {
+    Tu = vFabricTangent.xyz;
+    Tv = cross(fabricNg, Tu) * vFabricTangent.w;
+  } else {
+    fabricDerivativeFrame(-vViewPosition, fabricNg, vUv, Tu, Tv);
+  }
+  fabricTu = normalize(Tu - dot(Tu, fabricNg) * fabricNg);
+  // Re-orthogonalise v too, keeping its side (uv handedness).
+  fabricTv = cross(fabricNg, fabricTu) * (dot(cross(fabricNg, fabricTu), Tv) < 0.0 ? -1.0 : 1.0);
+
+  fabricSample = weaveLookup(fabricWeave, fabric.threadsPerUnit, vUv);
+  fabricN = yarnNormal(fabric, fabricSample);
+
+  // three's IBL and hemisphere light see the perturbed normal and the yarn's colours.
+  normal = normalize(fabricN.x * fabricTu + fabricN.y * fabricTv + fabricN.z * fabricNg);
+  float k = yarnBrightness(fabric.noiseAmount, fabricSample.yarnIndex, fabricSample.warpUp);
+  vec3 kd = (fabricSample.warpUp ? fabric.warpDiffuse : fabric.weftDiffuse) * k;
+  vec3 ks = (fabricSample.warpUp ? fabric.warpSpecular : fabric.weftSpecular) * k * yarnOcclusion(fabricN);
+  material.diffuseColor = kd;
+  material.diffuseContribution = kd * (1.0 - fabric.fresnelF0);
+  material.metalness = 0.0;
+  material.roughness = fabricIblRoughness;
+  material.specularColor = ks * fabric.fresnelF0;
+  material.specularColorBlended = material.specularColor;
+  material.specularF90 = max(max(ks.r, ks.g), ks.b);
+}
+`;
+
+export interface WovenFabricMaterialParameters extends THREE.MeshStandardMaterialParameters {
+  /** Fabric parameters (validated); missing keys take the schema's defaults. */
+  fabric?: Partial<FabricParams>;
+}
+
+/** Version of the injected shader code; part of the program cache key. */
+const SHADER_VERSION = 'weft-fabric-1';
+
+export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
+  readonly isWovenFabricMaterial = true;
+
+  private _fabric: FabricParams;
+  private readonly fabricUniforms: {
+    fabric: { value: FabricUniformStruct };
+    fabricWeave: { value: THREE.DataTexture };
+    fabricIblRoughness: { value: number };
+  };
+
+  constructor(parameters: WovenFabricMaterialParameters = {}) {
+    const { fabric, ...standard } = parameters;
+    super();
+    const params = assertParams({ ...defaultParams(), ...(fabric ?? {}) });
+    this._fabric = params;
+    const struct = createFabricUniformStruct();
+    writeFabricUniforms(struct, params);
+    this.fabricUniforms = {
+      fabric: { value: struct },
+      fabricWeave: { value: updateWeaveTexture(null, params) },
+      fabricIblRoughness: { value: iblRoughness(params) },
+    };
+    // Standard-material properties that the fabric shading replaces are pinned so that three's
+    // bookkeeping (transmission, metalness maps) stays out of the way.
+    this.metalness = 0;
+    this.roughness = 1;
+    this.setValues(standard);
+    this.defines = { ...(this.defines ?? {}), USE_UV: '', WEFT_FABRIC: '' };
+  }
+
+  /** The current fabric parameters (a validated, frozen-by-convention object). */
+  get fabric(): FabricParams {
+    return this._fabric;
+  }
+
+  /**
+   * Change fabric parameters. Everything is a uniform or a texture upload: no recompile.
+   * Throws a RangeError naming every bad parameter; the material keeps its previous state then.
+   */
+  setFabric(overrides: Partial<FabricParams>): this {
+    const r = mergeParams(this._fabric, overrides);
+    if (!r.ok) throw new RangeError(`WovenFabricMaterial: invalid fabric parameters:\n  ${r.errors.join('\n  ')}`);
+    const prev = this._fabric;
+    this._fabric = r.params;
+    writeFabricUniforms(this.fabricUniforms.fabric.value, r.params);
+    this.fabricUniforms.fabricIblRoughness.value = iblRoughness(r.params);
+    if (r.params.pattern !== prev.pattern) {
+      this.fabricUniforms.fabricWeave.value = updateWeaveTexture(this.fabricUniforms.fabricWeave.value, r.params);
+    }
+    return this;
+  }
+
+  /** The weave-table texture currently bound (exposed for tests and tools). */
+  get weaveTexture(): THREE.DataTexture {
+    return this.fabricUniforms.fabricWeave.value;
+  }
+
+  override onBeforeCompile(shader: THREE.WebGLProgramParametersWithUniforms): void {
+    Object.assign(shader.uniforms, this.fabricUniforms);
+    shader.vertexShader = shader.vertexShader
+      .replace('#include <common>', `#include <common>\n${vertexPars}`)
+      .replace('#include <fog_vertex>', vertexMain);
+    shader.fragmentShader = shader.fragmentShader
+      .replace('#include <lights_physical_pars_fragment>', `#include <lights_physical_pars_fragment>\n${fragmentPars}\n#undef RE_Direct\n#define RE_Direct RE_Direct_WovenFabric`)
+      .replace('#include <lights_physical_fragment>', fragmentSetup);
+  }
+
+  /**
+   * Geometry without a tangent attribute would leave the attribute's value undefined; give it
+   * MikkTSpace-style tangents when it can have them, else zeros (the shader then derives the
+   * frame from screen-space derivatives). Runs once per geometry.
+   */
+  override onBeforeRender(_r: THREE.WebGLRenderer, _s: THREE.Scene, _c: THREE.Camera, geometry: THREE.BufferGeometry): void {
+    if (geometry.attributes.tangent) return;
+    const a = geometry.attributes;
+    if (geometry.index && a.position && a.normal && a.uv) geometry.computeTangents();
+    else geometry.setAttribute('tangent', new THREE.BufferAttribute(new Float32Array(a.position.count * 4), 4));
+  }
+
+  override customProgramCacheKey(): string {
+    return SHADER_VERSION;
+  }
+
+  override copy(source: WovenFabricMaterial): this {
+    super.copy(source);
+    if (source.isWovenFabricMaterial && this.fabricUniforms) this.setFabric(source.fabric);
+    return this;
+  }
+
+  override dispose(): void {
+    this.fabricUniforms.fabricWeave.value.dispose();
+    super.dispose();
+  }
+}

@@ -1,0 +1,90 @@
+// Fabric parameters -> GPU state: the FabricParams uniform struct and the weave-table texture.
+// Both are derived from the model (prepareFabric, buildWeaveTable), never retyped.
+import * as THREE from 'three';
+import { buildWeaveTable, hexToLinear, type FabricParams, type WeaveTable } from '../model/index.ts';
+
+export interface FabricUniformStruct {
+  threadsPerUnit: THREE.Vector2;
+  exponentAlong: number;
+  exponentAcross: number;
+  fresnelF0: number;
+  fibresPerYarn: number;
+  fibreCurvature: number;
+  yarnCurvature: number;
+  fibreSlope: number;
+  warpDiffuse: THREE.Vector3;
+  warpSpecular: THREE.Vector3;
+  weftDiffuse: THREE.Vector3;
+  weftSpecular: THREE.Vector3;
+  noiseAmount: number;
+}
+
+export function createFabricUniformStruct(): FabricUniformStruct {
+  return {
+    threadsPerUnit: new THREE.Vector2(1, 1),
+    exponentAlong: 1,
+    exponentAcross: 1,
+    fresnelF0: 0.04,
+    fibresPerYarn: 1,
+    fibreCurvature: 0,
+    yarnCurvature: 0,
+    fibreSlope: 0,
+    warpDiffuse: new THREE.Vector3(),
+    warpSpecular: new THREE.Vector3(),
+    weftDiffuse: new THREE.Vector3(),
+    weftSpecular: new THREE.Vector3(),
+    noiseAmount: 0,
+  };
+}
+
+/** Write params into an existing struct (no allocation beyond the colour conversions). */
+export function writeFabricUniforms(u: FabricUniformStruct, p: FabricParams): void {
+  u.threadsPerUnit.set(p.threadsPerUnitU, p.threadsPerUnitV);
+  u.exponentAlong = p.exponentAlong;
+  u.exponentAcross = p.exponentAcross;
+  u.fresnelF0 = p.fresnelF0;
+  u.fibresPerYarn = p.fibresPerYarn;
+  u.fibreCurvature = p.fibreCurvature;
+  u.yarnCurvature = p.yarnCurvature;
+  u.fibreSlope = p.fibreSlope;
+  u.warpDiffuse.fromArray(hexToLinear(p.warpDiffuse));
+  u.warpSpecular.fromArray(hexToLinear(p.warpSpecular));
+  u.weftDiffuse.fromArray(hexToLinear(p.weftDiffuse));
+  u.weftSpecular.fromArray(hexToLinear(p.weftSpecular));
+  u.noiseAmount = p.noiseAmount;
+}
+
+/** The weave table as an RGBA16UI texture, one texel a cell, sampled with texelFetch. */
+export function createWeaveTexture(table: WeaveTable): THREE.DataTexture {
+  const tex = new THREE.DataTexture(table.texels, table.width, table.height, THREE.RGBAIntegerFormat, THREE.UnsignedShortType);
+  tex.internalFormat = 'RGBA16UI';
+  tex.minFilter = THREE.NearestFilter;
+  tex.magFilter = THREE.NearestFilter;
+  tex.generateMipmaps = false;
+  tex.flipY = false;
+  tex.unpackAlignment = 1;
+  tex.needsUpdate = true;
+  return tex;
+}
+
+/** Upload a pattern: reuse the texture's storage when the size is unchanged, else make a new one. */
+export function updateWeaveTexture(tex: THREE.DataTexture | null, p: FabricParams): THREE.DataTexture {
+  const table = buildWeaveTable(p.pattern);
+  if (tex && tex.image.width === table.width && tex.image.height === table.height) {
+    (tex.image.data as Uint16Array).set(table.texels);
+    tex.needsUpdate = true;
+    return tex;
+  }
+  tex?.dispose();
+  return createWeaveTexture(table);
+}
+
+/**
+ * Roughness for image-based lighting. The Ashikhmin-Shirley lobe has slope variances 1/x and 1/y
+ * (shared/reference/PREFILTER_NOTES.md, section 1); IBL gets one isotropic lobe with their mean
+ * variance, mapped to Beckmann alpha^2 = 2 / (e + 2) and three's roughness = sqrt(alpha).
+ */
+export function iblRoughness(p: FabricParams): number {
+  const e = 2 / (1 / p.exponentAlong + 1 / p.exponentAcross);
+  return Math.min(Math.max(Math.pow(2 / (e + 2), 0.25), 0.045), 1);
+}

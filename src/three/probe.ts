@@ -1,0 +1,96 @@
+// GPU probe: evaluates a GLSL function of (uv, wi, wo) for a list of cases into a float render
+// target and reads the values back, so tests can compare the shader with the float64 reference
+// (the twgl/ogl style of WebGL testing, CONVENTIONS.md rule 10).
+import * as THREE from 'three';
+import type { FabricParams } from '../model/index.ts';
+import { fabricGlsl } from '../shaders/index.ts';
+import { createFabricUniformStruct, updateWeaveTexture, writeFabricUniforms } from './fabricUniforms.ts';
+
+export interface ProbeCase {
+  uv: [number, number];
+  wi: [number, number, number];
+  wo: [number, number, number];
+}
+
+/**
+ * `body` is the body of `vec3 probe(vec2 uv, vec3 wi, vec3 wo)`, with the fabric GLSL, the
+ * `fabric` uniform struct and the `fabricWeave` sampler in scope.
+ * Returns three floats per case (rgb).
+ */
+export function runProbe(renderer: THREE.WebGLRenderer, params: FabricParams, cases: ProbeCase[], body: string): Float32Array {
+  const gl = renderer.getContext();
+  if (!gl.getExtension('EXT_color_buffer_float')) throw new Error('GPU probe: EXT_color_buffer_float is not available, cannot read float results');
+  const n = cases.length;
+  const width = Math.min(n, 1024);
+  const rows = Math.ceil(n / width);
+  // Inputs: three texels per case (uv, wi, wo), laid out as three bands of `rows` rows.
+  const input = new Float32Array(width * rows * 3 * 4);
+  cases.forEach((c, k) => {
+    const x = k % width;
+    const y = Math.floor(k / width);
+    const put = (band: number, v: number[]) => input.set([v[0], v[1], v[2] ?? 0, 0], ((band * rows + y) * width + x) * 4);
+    put(0, c.uv);
+    put(1, c.wi);
+    put(2, c.wo);
+  });
+  const inputTex = new THREE.DataTexture(input, width, rows * 3, THREE.RGBAFormat, THREE.FloatType);
+  inputTex.needsUpdate = true;
+  const fabric = createFabricUniformStruct();
+  writeFabricUniforms(fabric, params);
+  const weave = updateWeaveTexture(null, params);
+  const material = new THREE.RawShaderMaterial({
+    glslVersion: THREE.GLSL3,
+    uniforms: { fabric: { value: fabric }, fabricWeave: { value: weave }, probeInput: { value: inputTex }, probeRows: { value: rows } },
+    vertexShader: /* glsl */ `
+      in vec3 position;
+      void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }`,
+    fragmentShader: /* glsl */ `
+      precision highp float;
+      precision highp int;
+      precision highp usampler2D;
+      ${fabricGlsl}
+      uniform FabricParams fabric;
+      uniform highp usampler2D fabricWeave;
+      uniform highp sampler2D probeInput;
+      uniform int probeRows;
+      out vec4 outColor;
+      vec3 probe(vec2 uv, vec3 wi, vec3 wo) {
+        ${body}
+      }
+      void main() {
+        ivec2 p = ivec2(gl_FragCoord.xy);
+        vec2 uv = texelFetch(probeInput, ivec2(p.x, p.y), 0).xy;
+        vec3 wi = texelFetch(probeInput, ivec2(p.x, p.y + probeRows), 0).xyz;
+        vec3 wo = texelFetch(probeInput, ivec2(p.x, p.y + 2 * probeRows), 0).xyz;
+        outColor = vec4(probe(uv, wi, wo), 1.0);
+      }`,
+    depthTest: false,
+    depthWrite: false,
+  });
+  // One triangle covering the target.
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array([-1, -1, 0, 3, -1, 0, -1, 3, 0]), 3));
+  const mesh = new THREE.Mesh(geometry, material);
+  mesh.frustumCulled = false;
+  const scene = new THREE.Scene();
+  scene.add(mesh);
+  const camera = new THREE.Camera();
+  const target = new THREE.WebGLRenderTarget(width, rows, { type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: false });
+  const prevTarget = renderer.getRenderTarget();
+  try {
+    renderer.setRenderTarget(target);
+    renderer.render(scene, camera);
+    const out = new Float32Array(width * rows * 4);
+    renderer.readRenderTargetPixels(target, 0, 0, width, rows, out);
+    const result = new Float32Array(n * 3);
+    for (let k = 0; k < n; k++) result.set(out.subarray(k * 4, k * 4 + 3), k * 3);
+    return result;
+  } finally {
+    renderer.setRenderTarget(prevTarget);
+    target.dispose();
+    geometry.dispose();
+    material.dispose();
+    inputTex.dispose();
+    weave.dispose();
+  }
+}
