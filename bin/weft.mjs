@@ -1,0 +1,9 @@
+#!/usr/bin/env node
+// The `weft` command: loads the TypeScript CLI through tsx's ESM loader.
+import { fileURLToPath } from 'node:url';
+import { register } from 'tsx/esm/api';
+
+// Use the repository's tsconfig whatever the working directory is.
+register({ tsconfig: fileURLToPath(new URL('../tsconfig.json', import.meta.url)) });
+const { main } = await import('../src/cli/main.ts');
+process.exitCode = await main(process.argv.slice(2));

@@ -1,0 +1,198 @@
+/**
+ * `weft render` options: definition (commander) and validation, separate
+ * from running anything so they can be unit-tested.
+ */
+import { existsSync, readFileSync, statSync } from 'node:fs';
+import { dirname, resolve } from 'node:path';
+import { Command, CommanderError } from 'commander';
+import { findPreset, mergeParams, presetNames, type FabricParams } from '../model/index.ts';
+import { distances as DISTANCES, sceneNames as SCENES, type Distance, type SceneName } from '../three/scenes/index.ts';
+
+export { SCENES, DISTANCES, type SceneName, type Distance };
+
+/** Largest supersampling factor per axis (the render is ssaa^2 times the pixels). */
+export const MAX_SSAA = 8;
+
+export const MIN_SIZE = 16;
+export const MAX_SIZE = 8192;
+
+export const RENDER_DEFAULTS = Object.freeze({
+  preset: 'denim',
+  scene: 'drape' as SceneName,
+  width: 1280,
+  height: 720,
+  distance: 'far' as Distance,
+  ssaa: 3,
+});
+
+export interface RenderRequest {
+  preset: string;
+  scene: SceneName;
+  width: number;
+  height: number;
+  /** The output file as the user gave it (or the default `<preset>-<scene>.png`): for messages. */
+  out: string;
+  /** `out` resolved against the working directory. */
+  outPath: string;
+  distance: Distance;
+  /** The parsed JSON object from --params, when given. */
+  params?: Record<string, unknown>;
+  /** The preset with --params laid over it, validated. */
+  fabric: FabricParams;
+  /** Supersampling per axis: the image is rendered ssaa times larger and box-filtered down. */
+  ssaa: number;
+  /** --params resolved against the working directory, when given. */
+  paramsPath?: string;
+}
+
+export interface ArgsError {
+  /** One line, starting "weft render: ". */
+  error: string;
+}
+
+export type ParseRenderArgsResult = RenderRequest | ArgsError;
+
+export function isArgsError(r: ParseRenderArgsResult): r is ArgsError {
+  return typeof (r as ArgsError).error === 'string';
+}
+
+export interface ParseRenderArgsOptions {
+  /** Directory relative paths are resolved against (default process.cwd()). */
+  cwd?: string;
+}
+
+/** The raw option values commander collects (all strings). */
+export interface RawRenderOptions {
+  preset: string;
+  scene: string;
+  width: string;
+  height: string;
+  out?: string;
+  params?: string;
+  distance: string;
+  ssaa: string;
+}
+
+const PREFIX = 'weft render: ';
+
+/** Add the `render` options to `cmd` (used by both parseRenderArgs and the `weft` program). */
+export function defineRenderOptions(cmd: Command): Command {
+  return cmd
+    .option('--preset <name>', 'fabric preset', RENDER_DEFAULTS.preset)
+    .option('--scene <scene>', `scene: ${SCENES.join(', ')}`, RENDER_DEFAULTS.scene)
+    .option('--width <px>', `image width in pixels, ${MIN_SIZE}..${MAX_SIZE}`, String(RENDER_DEFAULTS.width))
+    .option('--height <px>', `image height in pixels, ${MIN_SIZE}..${MAX_SIZE}`, String(RENDER_DEFAULTS.height))
+    .option('--out <file.png>', 'output PNG (default: <preset>-<scene>.png)')
+    .option('--params <file.json>', 'JSON file of fabric parameters overriding the preset')
+    .option('--distance <distance>', `camera distance: ${DISTANCES.join(', ')}`, RENDER_DEFAULTS.distance)
+    .option('--ssaa <n>', `supersampling per axis, 1..${MAX_SSAA} (1 = the raw one-sample shader)`, String(RENDER_DEFAULTS.ssaa));
+}
+
+function parseSize(name: string, value: string): number | ArgsError {
+  const ok = /^[0-9]+$/.test(value) && Number(value) >= MIN_SIZE && Number(value) <= MAX_SIZE;
+  if (!ok) return { error: `${PREFIX}--${name} must be an integer from ${MIN_SIZE} to ${MAX_SIZE}, got "${value}"` };
+  return Number(value);
+}
+
+function oneOf<T extends string>(what: string, value: string, choices: readonly T[]): T | ArgsError {
+  if ((choices as readonly string[]).includes(value)) return value as T;
+  return { error: `${PREFIX}unknown ${what} "${value}"; choose one of ${choices.join(', ')}` };
+}
+
+type ParamsRead = { ok: true; value: Record<string, unknown> } | { ok: false; error: string };
+
+function readParams(file: string, path: string): ParamsRead {
+  const fail = (error: string): ParamsRead => ({ ok: false, error: PREFIX + error });
+  if (!existsSync(path)) return fail(`params file "${file}" does not exist`);
+  let text: string;
+  try {
+    if (statSync(path).isDirectory()) return fail(`params file "${file}" is a directory`);
+    text = readFileSync(path, 'utf8');
+  } catch (e) {
+    return fail(`cannot read params file "${file}": ${e instanceof Error ? e.message : String(e)}`);
+  }
+  let value: unknown;
+  try {
+    value = JSON.parse(text);
+  } catch (e) {
+    return fail(`params file "${file}" is not valid JSON: ${e instanceof Error ? e.message : String(e)}`);
+  }
+  if (value === null || typeof value !== 'object' || Array.isArray(value)) {
+    const kind = value === null ? 'null' : Array.isArray(value) ? 'an array' : `a ${typeof value}`;
+    return fail(`params file "${file}" must hold a JSON object, not ${kind}`);
+  }
+  return { ok: true, value: value as Record<string, unknown> };
+}
+
+/** Validate what commander collected. */
+export function validateRenderOptions(raw: RawRenderOptions, opts: ParseRenderArgsOptions = {}): ParseRenderArgsResult {
+  const cwd = opts.cwd ?? process.cwd();
+
+  const preset = raw.preset;
+  const base = findPreset(preset);
+  if (!base) return { error: `${PREFIX}unknown preset "${preset}"; choose one of ${presetNames.join(', ')}` };
+
+  const scene = oneOf('scene', raw.scene, SCENES);
+  if (typeof scene !== 'string') return scene;
+  const width = parseSize('width', raw.width);
+  if (typeof width !== 'number') return width;
+  const height = parseSize('height', raw.height);
+  if (typeof height !== 'number') return height;
+  const distance = oneOf('distance', raw.distance, DISTANCES);
+  if (typeof distance !== 'string') return distance;
+  const ssaa = Number(raw.ssaa);
+  if (!/^[0-9]+$/.test(raw.ssaa) || ssaa < 1 || ssaa > MAX_SSAA) {
+    return { error: `${PREFIX}--ssaa must be an integer from 1 to ${MAX_SSAA}, got "${raw.ssaa}"` };
+  }
+  if (width * ssaa > MAX_SIZE || height * ssaa > MAX_SIZE) {
+    return { error: `${PREFIX}${width}x${height} with --ssaa ${ssaa} needs a ${width * ssaa}x${height * ssaa} render, over the ${MAX_SIZE} limit; lower --ssaa or the size` };
+  }
+
+  const out = raw.out ?? `${preset}-${scene}.png`;
+  if (!/\.png$/i.test(out)) return { error: `${PREFIX}--out must name a .png file, got "${out}"` };
+  const outPath = resolve(cwd, out);
+  const outDir = dirname(outPath);
+  if (!existsSync(outDir) || !statSync(outDir).isDirectory()) {
+    return { error: `${PREFIX}cannot write "${out}": directory "${dirname(out)}" does not exist` };
+  }
+
+  const request: RenderRequest = { preset, scene, width, height, out, outPath, distance, ssaa, fabric: base };
+  if (raw.params !== undefined) {
+    const paramsPath = resolve(cwd, raw.params);
+    const params = readParams(raw.params, paramsPath);
+    if (!params.ok) return { error: params.error };
+    const merged = mergeParams(base, params.value);
+    if (!merged.ok) return { error: `${PREFIX}params file "${raw.params}" has ${merged.errors.length} problem${merged.errors.length > 1 ? 's' : ''}: ${merged.errors.join('; ')}` };
+    request.params = params.value;
+    request.paramsPath = paramsPath;
+    request.fabric = merged.params;
+  }
+  return request;
+}
+
+/** Turn a commander parse error into one "weft render: ..." line. */
+export function commanderErrorLine(err: CommanderError, prefix = PREFIX): string {
+  const msg = err.message.replace(/^error:\s*/, '').split('\n')[0]!.trim().replace(/\.$/, '');
+  return `${prefix}${msg}`;
+}
+
+/**
+ * Parse and validate the arguments after `weft render`
+ * (e.g. `['--scene', 'sphere', '--width', '640']`).
+ * Returns the request, or `{ error }` with one line for stderr.
+ * Reads the --params file; does not start anything.
+ */
+export function parseRenderArgs(argv: readonly string[], opts: ParseRenderArgsOptions = {}): ParseRenderArgsResult {
+  const cmd = defineRenderOptions(new Command('render'))
+    .helpOption(false)
+    .allowExcessArguments(false)
+    .exitOverride()
+    .configureOutput({ writeOut: () => undefined, writeErr: () => undefined, outputError: () => undefined });
+  try {
+    cmd.parse([...argv], { from: 'user' });
+  } catch (e) {
+    if (e instanceof CommanderError) return { error: commanderErrorLine(e) };
+    throw e;
+  }
+  return validateRenderOptions(cmd.opts<RawRenderOptions>(), opts);
+}

@@ -1,0 +1,209 @@
+/**
+ * Node-side image helpers: PNG decode/encode (pngjs), comparison
+ * (pixelmatch) and summary statistics for "is it blank?" checks.
+ */
+import pixelmatch from 'pixelmatch';
+import { PNG } from 'pngjs';
+import { linearToSrgb, srgbToLinear } from '../model/color.ts';
+
+/** 8-bit RGBA, rows top to bottom, 4 bytes per pixel. */
+export interface RgbaImage {
+  width: number;
+  height: number;
+  data: Uint8Array;
+}
+
+export type Rgb = readonly [number, number, number];
+
+/** Decode a PNG (any bit depth / colour type) to 8-bit RGBA. */
+export function decodePng(buf: Uint8Array): RgbaImage {
+  const png = PNG.sync.read(Buffer.isBuffer(buf) ? buf : Buffer.from(buf.buffer, buf.byteOffset, buf.byteLength));
+  return { width: png.width, height: png.height, data: new Uint8Array(png.data.buffer, png.data.byteOffset, png.data.byteLength) };
+}
+
+/** Encode 8-bit RGBA as a PNG. */
+export function encodePng(img: RgbaImage): Buffer {
+  checkImage(img, 'encodePng');
+  const png = new PNG({ width: img.width, height: img.height });
+  png.data = Buffer.from(img.data.buffer, img.data.byteOffset, img.data.byteLength);
+  return PNG.sync.write(png);
+}
+
+function checkImage(img: RgbaImage, where: string): void {
+  if (!Number.isInteger(img.width) || !Number.isInteger(img.height) || img.width < 1 || img.height < 1) {
+    throw new Error(`${where}: bad image size ${img.width}x${img.height}`);
+  }
+  if (img.data.length !== img.width * img.height * 4) {
+    throw new Error(`${where}: ${img.width}x${img.height} RGBA needs ${img.width * img.height * 4} bytes, got ${img.data.length}`);
+  }
+}
+
+export interface CompareOptions {
+  /** pixelmatch `threshold`: per-pixel YIQ colour distance, 0..1 (default 0.1). */
+  pixelThreshold?: number;
+  /** Largest share of differing pixels that still passes, 0..1 (default 0.005 = 0.5 %). */
+  maxDiffShare?: number;
+  /**
+   * Let pixelmatch detect anti-aliased pixels and not count them (default
+   * false: every differing pixel counts; Weft renders without MSAA, so
+   * "anti-aliased" pixels are real edges).
+   */
+  detectAntialiasing?: boolean;
+}
+
+export interface CompareResult {
+  diffCount: number;
+  /** diffCount / pixels. */
+  diffShare: number;
+  pass: boolean;
+  /** Differing pixels in red over a faded copy of `expected`, as a PNG. */
+  diffPng: Buffer;
+  /** Set when the images cannot be compared pixel by pixel (different sizes). */
+  reason?: string;
+}
+
+export const DEFAULT_PIXEL_THRESHOLD = 0.1;
+export const DEFAULT_MAX_DIFF_SHARE = 0.005;
+
+/** Compare two images with pixelmatch; a size mismatch fails with diffShare 1. */
+export function compareImages(actual: RgbaImage, expected: RgbaImage, opts: CompareOptions = {}): CompareResult {
+  checkImage(actual, 'compareImages(actual)');
+  checkImage(expected, 'compareImages(expected)');
+  const pixelThreshold = opts.pixelThreshold ?? DEFAULT_PIXEL_THRESHOLD;
+  const maxDiffShare = opts.maxDiffShare ?? DEFAULT_MAX_DIFF_SHARE;
+  if (actual.width !== expected.width || actual.height !== expected.height) {
+    const pixels = Math.max(actual.width * actual.height, expected.width * expected.height);
+    return {
+      diffCount: pixels,
+      diffShare: 1,
+      pass: false,
+      diffPng: encodePng(actual),
+      reason: `size differs: actual ${actual.width}x${actual.height}, expected ${expected.width}x${expected.height}`,
+    };
+  }
+  const { width, height } = actual;
+  const diff = new Uint8Array(width * height * 4);
+  const diffCount = pixelmatch(actual.data, expected.data, diff, width, height, {
+    threshold: pixelThreshold,
+    includeAA: !(opts.detectAntialiasing ?? false),
+  });
+  const diffShare = diffCount / (width * height);
+  return { diffCount, diffShare, pass: diffShare <= maxDiffShare, diffPng: encodePng({ width, height, data: diff }) };
+}
+
+export interface ImageStats {
+  /** Mean Rec. 709 luma over all pixels, 0..255. */
+  mean: number;
+  /** Standard deviation of that luma. */
+  stddev: number;
+  /** Per-channel means, 0..255. */
+  meanRgb: Rgb;
+  /** Number of distinct RGBA values. */
+  distinctColours: number;
+  /** The most frequent RGB value. */
+  dominantColour: Rgb;
+  /**
+   * Share of pixels whose RGB differs from `bg` by more than `tolerance` in
+   * any channel (0..255, default 2). `bg` defaults to the dominant colour.
+   */
+  nonBackgroundShare(bg?: Rgb, tolerance?: number): number;
+}
+
+export function imageStats(img: RgbaImage): ImageStats {
+  checkImage(img, 'imageStats');
+  const { data } = img;
+  const n = img.width * img.height;
+  const luma = new Float64Array(n);
+  let sum = 0;
+  let r = 0;
+  let g = 0;
+  let b = 0;
+  const counts = new Map<number, number>();
+  const rgbCounts = new Map<number, number>();
+  for (let i = 0; i < data.length; i += 4) {
+    const R = data[i]!;
+    const G = data[i + 1]!;
+    const B = data[i + 2]!;
+    const A = data[i + 3]!;
+    const y = 0.2126 * R + 0.7152 * G + 0.0722 * B;
+    luma[i >> 2] = y;
+    sum += y;
+    r += R;
+    g += G;
+    b += B;
+    const rgb = (R << 16) | (G << 8) | B;
+    const rgba = rgb * 256 + A;
+    counts.set(rgba, (counts.get(rgba) ?? 0) + 1);
+    rgbCounts.set(rgb, (rgbCounts.get(rgb) ?? 0) + 1);
+  }
+  const mean = sum / n;
+  let sumSq = 0;
+  for (let k = 0; k < n; k++) sumSq += (luma[k]! - mean) ** 2;
+  const variance = sumSq / n;
+  let dominant = 0;
+  let best = -1;
+  for (const [rgb, c] of rgbCounts) {
+    if (c > best) {
+      best = c;
+      dominant = rgb;
+    }
+  }
+  const dominantColour: Rgb = [(dominant >> 16) & 255, (dominant >> 8) & 255, dominant & 255];
+  return {
+    mean,
+    stddev: Math.sqrt(variance),
+    meanRgb: [r / n, g / n, b / n],
+    distinctColours: counts.size,
+    dominantColour,
+    nonBackgroundShare(bg: Rgb = dominantColour, tolerance = 2): number {
+      let count = 0;
+      for (let i = 0; i < data.length; i += 4) {
+        if (
+          Math.abs(data[i]! - bg[0]) > tolerance ||
+          Math.abs(data[i + 1]! - bg[1]) > tolerance ||
+          Math.abs(data[i + 2]! - bg[2]) > tolerance
+        ) {
+          count++;
+        }
+      }
+      return count / n;
+    },
+  };
+}
+
+const SRGB_TO_LINEAR = Float64Array.from({ length: 256 }, (_, v) => srgbToLinear(v / 255));
+
+/**
+ * Box-filter an sRGB image down by an integer factor n per axis, averaging in linear light (the
+ * way a supersampled reference is defined in shared/MEASURE.md), then back to 8-bit sRGB.
+ */
+export function downsampleSrgb(img: RgbaImage, n: number): RgbaImage {
+  checkImage(img, 'downsampleSrgb');
+  if (!Number.isInteger(n) || n < 1 || img.width % n !== 0 || img.height % n !== 0) {
+    throw new Error(`downsampleSrgb: ${img.width}x${img.height} is not divisible by ${n}`);
+  }
+  const w = img.width / n;
+  const h = img.height / n;
+  const out = new Uint8Array(w * h * 4);
+  const inv = 1 / (n * n);
+  for (let y = 0; y < h; y++) {
+    for (let x = 0; x < w; x++) {
+      let r = 0, g = 0, b = 0, a = 0;
+      for (let dy = 0; dy < n; dy++) {
+        let o = ((y * n + dy) * img.width + x * n) * 4;
+        for (let dx = 0; dx < n; dx++, o += 4) {
+          r += SRGB_TO_LINEAR[img.data[o]];
+          g += SRGB_TO_LINEAR[img.data[o + 1]];
+          b += SRGB_TO_LINEAR[img.data[o + 2]];
+          a += img.data[o + 3];
+        }
+      }
+      const q = (y * w + x) * 4;
+      out[q] = Math.round(linearToSrgb(r * inv) * 255);
+      out[q + 1] = Math.round(linearToSrgb(g * inv) * 255);
+      out[q + 2] = Math.round(linearToSrgb(b * inv) * 255);
+      out[q + 3] = Math.round(a * inv);
+    }
+  }
+  return { width: w, height: h, data: out };
+}

@@ -1,0 +1,161 @@
+/**
+ * The `weft` command line. bin/weft.mjs loads this through tsx and calls
+ * `main(process.argv.slice(2))`; `npx tsx src/cli/main.ts ...` works too.
+ *
+ * Exit codes: 0 done, 1 rendering failed, 2 bad input or no Chromium.
+ */
+import { readFileSync } from 'node:fs';
+import { writeFile } from 'node:fs/promises';
+import { resolve } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { Command, CommanderError } from 'commander';
+import {
+  commanderErrorLine,
+  defineRenderOptions,
+  isArgsError,
+  validateRenderOptions,
+  type RawRenderOptions,
+  type RenderRequest,
+} from './args.ts';
+import { findChromium, MissingChromiumError } from './chromium.ts';
+import { startHarness } from './harness.ts';
+import { decodePng, downsampleSrgb, encodePng } from './image.ts';
+
+export { parseRenderArgs, isArgsError, type RenderRequest, type ParseRenderArgsResult } from './args.ts';
+
+export const EXIT_OK = 0;
+export const EXIT_FAILED = 1;
+export const EXIT_USAGE = 2;
+
+/** Where the CLI writes; injectable for tests. */
+export interface CliIo {
+  stdout(text: string): void;
+  stderr(text: string): void;
+}
+
+export const processIo: CliIo = {
+  stdout: (text) => void process.stdout.write(text),
+  stderr: (text) => void process.stderr.write(text),
+};
+
+/** Khronos PBR Neutral: keeps the fabric's base colours recognisable, which is what a shop page needs. */
+export const RENDER_TONE_MAPPING = 'neutral' as const;
+
+/** A failure whose message is one finished line for stderr, with its exit code. */
+export class CliError extends Error {
+  constructor(
+    message: string,
+    readonly exitCode: number,
+  ) {
+    super(message);
+    this.name = 'CliError';
+  }
+}
+
+/**
+ * Render `request` and write the PNG. For now it draws the harness's demo
+ * sphere; the fabric (preset, scene, distance, params) plugs in here.
+ *
+ * @throws MissingChromiumError when there is no Chromium (before starting anything).
+ */
+export async function runRender(request: RenderRequest, io: CliIo = processIo): Promise<void> {
+  const executablePath = findChromium();
+  io.stderr('starting browser…\n');
+  const harness = await startHarness({ executablePath });
+  try {
+    const n = request.ssaa;
+    io.stderr(`rendering ${request.preset} on ${request.scene} (${request.distance}) at ${request.width}x${request.height}${n > 1 ? `, ${n}x${n} supersampled` : ''}…\n`);
+    const result = await harness.render({
+      width: request.width * n,
+      height: request.height * n,
+      scene: 'fabric',
+      toneMapping: RENDER_TONE_MAPPING,
+      params: { fabric: request.fabric, scene: request.scene, distance: request.distance },
+    });
+    const png = n > 1 ? encodePng(downsampleSrgb(decodePng(result.pngBuffer), n)) : result.pngBuffer;
+    await writeFile(request.outPath, png);
+    io.stderr(`wrote ${request.out}\n`);
+    if (result.nanCount > 0) {
+      io.stderr(`weft render: warning: ${result.nanCount} pixels have NaN or infinite values\n`);
+    }
+    if (harness.errors.length > 0) {
+      throw new CliError(
+        `weft render: the render page reported ${harness.errors.length} error(s):\n  ${harness.errors.join('\n  ')}`,
+        EXIT_FAILED,
+      );
+    }
+  } finally {
+    await harness.close();
+  }
+}
+
+function packageVersion(): string {
+  try {
+    const pkg = JSON.parse(readFileSync(new URL('../../package.json', import.meta.url), 'utf8')) as { version?: string };
+    return pkg.version ?? '0.0.0';
+  } catch {
+    return '0.0.0';
+  }
+}
+
+function buildProgram(io: CliIo, onRender: (request: RenderRequest) => Promise<void>): Command {
+  const program = new Command('weft')
+    .description('Weft: procedural woven fabric for three.js')
+    .version(packageVersion(), '-V, --version')
+    .exitOverride()
+    .configureOutput({
+      writeOut: (s) => io.stdout(s),
+      writeErr: (s) => io.stderr(s),
+      outputError: () => undefined, // reported by main() as one line
+    })
+    .showHelpAfterError(false);
+
+  const render = program
+    .command('render')
+    .description('render a fabric preset to a PNG with headless Chromium')
+    .allowExcessArguments(false);
+  defineRenderOptions(render);
+  render.action(async (_opts: unknown, cmd: Command) => {
+    const request = validateRenderOptions(cmd.opts<RawRenderOptions>());
+    if (isArgsError(request)) throw new CliError(request.error, EXIT_USAGE);
+    await onRender(request);
+  });
+  return program;
+}
+
+/** Run the `weft` command line on `argv` (without node and script); resolves to the exit code. */
+export async function main(
+  argv: readonly string[],
+  io: CliIo = processIo,
+  render: (request: RenderRequest, io: CliIo) => Promise<void> = runRender,
+): Promise<number> {
+  const program = buildProgram(io, (request) => render(request, io));
+  try {
+    await program.parseAsync([...argv], { from: 'user' });
+    return EXIT_OK;
+  } catch (e) {
+    if (e instanceof CommanderError) {
+      if (e.code === 'commander.helpDisplayed' || e.code === 'commander.version') return EXIT_OK;
+      if (e.code === 'commander.help') return EXIT_USAGE; // `weft` with no command: help went to stderr
+      const prefix = argv[0] === 'render' ? 'weft render: ' : 'weft: ';
+      io.stderr(`${commanderErrorLine(e, prefix)} (see weft ${argv[0] === 'render' ? 'render ' : ''}--help)\n`);
+      return EXIT_USAGE;
+    }
+    if (e instanceof CliError) {
+      io.stderr(`${e.message}\n`);
+      return e.exitCode;
+    }
+    if (e instanceof MissingChromiumError) {
+      io.stderr(`${argv[0] === 'render' ? 'weft render' : 'weft'}: ${e.message}\n`);
+      return EXIT_USAGE;
+    }
+    const message = e instanceof Error ? (e.stack ?? e.message) : String(e);
+    io.stderr(`weft: ${message}\n`);
+    return EXIT_FAILED;
+  }
+}
+
+// `tsx src/cli/main.ts ...` runs the CLI; importing this module does not.
+if (process.argv[1] && import.meta.url === pathToFileURL(resolve(process.argv[1])).href) {
+  process.exitCode = await main(process.argv.slice(2));
+}

@@ -1,0 +1,129 @@
+/**
+ * Types shared by the render page (browser) and the harness (Node).
+ * Type-only on the Node side: nothing here may touch the DOM at import time.
+ */
+import type { Camera, Scene } from 'three';
+
+export type ToneMappingName = 'none' | 'linear' | 'reinhard' | 'cineon' | 'aces' | 'agx' | 'neutral';
+
+export interface RenderSize {
+  /** Drawing-buffer width in pixels (device pixel ratio is forced to 1). */
+  width: number;
+  /** Drawing-buffer height in pixels. */
+  height: number;
+}
+
+/** What `window.weft.render()` takes: plain JSON, so it crosses page.evaluate. */
+export interface RenderOptions extends RenderSize {
+  /** Name of a scene factory in the page's registry (`window.weft.scenes()`). */
+  scene: string;
+  /** Passed unchanged to the scene factory. */
+  params?: unknown;
+  /** Renderer tone mapping for this render (default DEFAULT_TONE_MAPPING in main.ts: 'none'). */
+  toneMapping?: ToneMappingName;
+  /** renderer.toneMappingExposure for this render (default 1). */
+  exposure?: number;
+}
+
+export interface NonBackground {
+  /** Pixels of the float render whose RGB differs from the background / clear colour. */
+  count: number;
+  /** count / (width * height). */
+  share: number;
+}
+
+export interface RenderResult extends RenderSize {
+  /** The canvas as a PNG, base64 (no `data:` prefix). sRGB output, renderer tone mapping. */
+  png: string;
+  /** Pixels of the RGBA32F render with any NaN or ±Infinity channel. */
+  nanCount: number;
+  /**
+   * Coverage measured on the float render against a solid background
+   * (scene.background as a Color, else the renderer's clear colour);
+   * absent when the background is a texture.
+   */
+  nonBackground?: NonBackground;
+  /** renderer.info.programs.length right after the canvas pass (before the float pass, which compiles its own linear/no-tone-mapping variants). */
+  programs: number;
+  /** Wall time in the page for the whole call, ms. */
+  ms: number;
+}
+
+export interface PageInfo {
+  /** UNMASKED_RENDERER_WEBGL, e.g. "ANGLE (Google, Vulkan 1.3.0 (SwiftShader Device ...". */
+  renderer: string;
+  vendor: string;
+  /** three.js REVISION. */
+  threeRevision: string;
+  extColorBufferFloat: boolean;
+  maxTextureSize: number;
+  /** Every WebGL2 extension the context offers. */
+  extensions: string[];
+}
+
+/** What a scene factory returns. */
+export interface SceneSetup {
+  scene: Scene;
+  camera: Camera;
+  /**
+   * Frees what the factory made. When absent, the page disposes every
+   * geometry, material and texture reachable from `scene` after rendering.
+   */
+  dispose?: () => void;
+}
+
+export interface SceneFactoryInput extends RenderSize {
+  params: unknown;
+  /** The page's renderer (for PMREM environments and shadow settings). */
+  renderer: import('three').WebGLRenderer;
+}
+
+/** `params` of the `fabric` page scene: plain JSON. */
+export interface FabricRenderParams {
+  /** A complete, validated fabric parameter set (src/model/params.ts). */
+  fabric: unknown;
+  scene: 'drape' | 'sphere' | 'plane';
+  distance: 'near' | 'mid' | 'far';
+  /** Image-based light from three's RoomEnvironment (default true). */
+  environment?: boolean;
+}
+
+/** One GPU probe case, cloth frame (see src/three/probe.ts). */
+export interface ProbeCaseJson {
+  uv: [number, number];
+  wi: [number, number, number];
+  wo: [number, number, number];
+}
+
+/** Page-side code that builds what to draw; registered by name in the page. */
+export type SceneFactory = (input: SceneFactoryInput) => SceneSetup | Promise<SceneSetup>;
+
+/** `window.weft`. */
+export interface WeftPageApi {
+  info(): PageInfo;
+  /** Names accepted by `render({ scene })`. */
+  scenes(): string[];
+  render(opts: RenderOptions): Promise<RenderResult>;
+  /** A lit MeshStandardMaterial sphere: `render({ ...size, scene: 'demo' })`. */
+  renderDemo(size: RenderSize): Promise<RenderResult>;
+  /** renderer.info.programs.length now. */
+  countPrograms(): number;
+  /** Evaluate GLSL `body` of `vec3 probe(vec2 uv, vec3 wi, vec3 wo)` per case; 3 floats per case. */
+  probe(fabric: unknown, cases: ProbeCaseJson[], body: string): number[];
+  /**
+   * The material test: a fabric drape with directional, point, spot and hemisphere lights,
+   * shadows and an environment map, then `changes` parameter changes with a render after each.
+   * Returns GL errors seen and the program counts before and after the changes.
+   */
+  materialStress(fabric: unknown, changes: number): Promise<{ glErrors: number[]; programsBefore: number; programsAfter: number; nanCount: number }>;
+}
+
+declare global {
+  interface Window {
+    /** true once the renderer exists and `window.weft` is installed. */
+    weftReady?: boolean;
+    /** Set instead of weftReady when the page cannot start (e.g. no WebGL2). */
+    weftError?: string;
+    weft?: WeftPageApi;
+  }
+}

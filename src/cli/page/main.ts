@@ -1,0 +1,99 @@
+/**
+ * The render page: one canvas, one WebGLRenderer, and `window.weft`.
+ * To draw something new, add a scene factory to `sceneRegistry`
+ * (scenes.ts) and, if you like, a shortcut next to `renderDemo` below.
+ */
+import * as THREE from 'three';
+import type { PageInfo, RenderOptions, RenderResult, RenderSize, ToneMappingName, WeftPageApi } from './api.ts';
+import { countPrograms, disposeScene, renderToPng } from './render.ts';
+import { sceneRegistry } from './scenes.ts';
+import { materialStress } from './stress.ts';
+import { runProbe } from '../../three/probe.ts';
+import { assertParams } from '../../model/index.ts';
+
+const TONE_MAPPING: Record<ToneMappingName, THREE.ToneMapping> = {
+  none: THREE.NoToneMapping,
+  linear: THREE.LinearToneMapping,
+  reinhard: THREE.ReinhardToneMapping,
+  cineon: THREE.CineonToneMapping,
+  aces: THREE.ACESFilmicToneMapping,
+  agx: THREE.AgXToneMapping,
+  neutral: THREE.NeutralToneMapping,
+};
+
+/** Tone mapping and exposure when a render does not name them (kept per render, so renders do not depend on order). */
+export const DEFAULT_TONE_MAPPING: ToneMappingName = 'none';
+export const DEFAULT_EXPOSURE = 1;
+
+function pageInfo(renderer: THREE.WebGLRenderer): PageInfo {
+  const gl = renderer.getContext();
+  const dbg = gl.getExtension('WEBGL_debug_renderer_info');
+  return {
+    renderer: String(gl.getParameter(dbg ? dbg.UNMASKED_RENDERER_WEBGL : gl.RENDERER)),
+    vendor: String(gl.getParameter(dbg ? dbg.UNMASKED_VENDOR_WEBGL : gl.VENDOR)),
+    threeRevision: THREE.REVISION,
+    extColorBufferFloat: renderer.extensions.has('EXT_color_buffer_float'),
+    maxTextureSize: Number(gl.getParameter(gl.MAX_TEXTURE_SIZE)),
+    extensions: gl.getSupportedExtensions() ?? [],
+  };
+}
+
+function start(): void {
+  const canvas = document.querySelector('canvas');
+  if (!canvas) throw new Error('render page has no <canvas>');
+  const renderer = new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(1);
+  renderer.outputColorSpace = THREE.SRGBColorSpace;
+  renderer.shadowMap.enabled = true;
+  renderer.shadowMap.type = THREE.PCFSoftShadowMap;
+
+  // Renders run one at a time: they share the renderer and the canvas.
+  let queue: Promise<unknown> = Promise.resolve();
+
+  async function renderNow(opts: RenderOptions): Promise<RenderResult> {
+    const t0 = performance.now();
+    const factory = sceneRegistry[opts.scene];
+    if (!factory) throw new Error(`unknown page scene "${opts.scene}"; the page has ${Object.keys(sceneRegistry).join(', ')}`);
+    const { width, height } = opts;
+    if (!Number.isInteger(width) || !Number.isInteger(height) || width < 1 || height < 1) {
+      throw new Error(`render size must be positive integers, got ${width}x${height}`);
+    }
+    const toneMapping = opts.toneMapping ?? DEFAULT_TONE_MAPPING;
+    if (!(toneMapping in TONE_MAPPING)) throw new Error(`unknown tone mapping "${toneMapping}"`);
+    renderer.toneMapping = TONE_MAPPING[toneMapping];
+    renderer.toneMappingExposure = opts.exposure ?? DEFAULT_EXPOSURE;
+
+    const setup = await factory({ width, height, params: opts.params, renderer });
+    try {
+      const result = await renderToPng(renderer, setup.scene, setup.camera, width, height);
+      return { ...result, ms: Math.round(performance.now() - t0) };
+    } finally {
+      if (setup.dispose) setup.dispose();
+      else disposeScene(setup.scene);
+    }
+  }
+
+  const api: WeftPageApi = {
+    info: () => pageInfo(renderer),
+    scenes: () => Object.keys(sceneRegistry),
+    render(opts) {
+      const run = queue.then(() => renderNow(opts));
+      queue = run.catch(() => undefined);
+      return run;
+    },
+    renderDemo: (size: RenderSize) => api.render({ width: size.width, height: size.height, scene: 'demo' }),
+    countPrograms: () => countPrograms(renderer),
+    probe: (fabric, cases, body) => Array.from(runProbe(renderer, assertParams(fabric), cases, body)),
+    materialStress: (fabric, changes) => materialStress(renderer, assertParams(fabric), changes),
+  };
+
+  window.weft = api;
+  window.weftReady = true;
+}
+
+try {
+  start();
+} catch (e) {
+  window.weftError = e instanceof Error ? `${e.name}: ${e.message}` : String(e);
+  console.error('weft page failed to start:', window.weftError);
+}

@@ -1,0 +1,80 @@
+/**
+ * Page-side scene factories, by name. `render({ scene: name })` looks them
+ * up here. Add the fabric scenes to `sceneRegistry` (or register them from
+ * main.ts) when they exist.
+ */
+import * as THREE from 'three';
+import type { FabricRenderParams, SceneFactory } from './api.ts';
+import { assertParams } from '../../model/index.ts';
+import { WovenFabricMaterial } from '../../three/WovenFabricMaterial.ts';
+import { buildScene } from '../../three/scenes/index.ts';
+
+/** A WovenFabricMaterial on one of the fabric scenes (src/three/scenes). */
+export const fabricScene: SceneFactory = ({ width, height, params, renderer }) => {
+  const p = params as FabricRenderParams;
+  const material = new WovenFabricMaterial({ fabric: assertParams(p.fabric) });
+  const built = buildScene(p.scene, material, { distance: p.distance, aspect: width / height, renderer, environment: p.environment !== false });
+  return {
+    scene: built.scene,
+    camera: built.camera,
+    dispose: () => {
+      built.dispose();
+      material.dispose();
+    },
+  };
+};
+
+/** A lit MeshStandardMaterial sphere on a dark background: harness self-test. */
+export const demoSphere: SceneFactory = ({ width, height }) => {
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(0x101418);
+  const sphere = new THREE.Mesh(
+    new THREE.SphereGeometry(1, 64, 32),
+    new THREE.MeshStandardMaterial({ color: 0x3a5f9e, roughness: 0.45, metalness: 0 }),
+  );
+  scene.add(sphere);
+  scene.add(new THREE.HemisphereLight(0xdde8ff, 0x202020, 0.6));
+  const key = new THREE.DirectionalLight(0xffffff, 2.5);
+  key.position.set(2, 3, 4);
+  scene.add(key);
+  const camera = new THREE.PerspectiveCamera(35, width / height, 0.1, 100);
+  camera.position.set(0, 0, 4.2);
+  camera.lookAt(0, 0, 0);
+  return { scene, camera };
+};
+
+/**
+ * Self-test of the NaN counter: a full-screen quad whose left half writes
+ * NaN (uZero / uZero) and right half +Infinity (1 / uZero), with uZero a
+ * uniform so the compiler cannot fold it; the two middle columns write 0.5.
+ * `params.finite === true` sets uZero = 1, so every pixel is finite.
+ *
+ * On SwiftShader `0.0 / uZero` gives 0, not NaN (and pow(-1.0, 0.5) gives
+ * 1), so the NaN must come from uZero / uZero.
+ */
+export const debugNan: SceneFactory = ({ width, params }) => {
+  const finite = (params as { finite?: boolean } | undefined)?.finite === true;
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(0, 0, 0);
+  const material = new THREE.ShaderMaterial({
+    uniforms: { uZero: { value: finite ? 1 : 0 }, uWidth: { value: width } },
+    vertexShader: 'void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }',
+    fragmentShader: `
+      uniform float uZero;
+      uniform float uWidth;
+      void main() {
+        float x = gl_FragCoord.x;
+        float v = x < uWidth * 0.5 - 1.0 ? uZero / uZero : (x > uWidth * 0.5 + 1.0 ? 1.0 / uZero : 0.5);
+        gl_FragColor = vec4(v, 0.0, 0.0, 1.0);
+      }`,
+  });
+  scene.add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), material));
+  const camera = new THREE.OrthographicCamera(-1, 1, 1, -1, 0, 1);
+  return { scene, camera };
+};
+
+export const sceneRegistry: Record<string, SceneFactory> = {
+  demo: demoSphere,
+  fabric: fabricScene,
+  'debug-nan': debugNan,
+};
