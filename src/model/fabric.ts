@@ -64,8 +64,8 @@ export function yarnFrame(warpUp: boolean, N: Vec3): { T: Vec3; B: Vec3; N: Vec3
 /** The yarn's perturbed normal at a weave sample (eqs. 3-4). */
 export function yarnNormal(params: FabricParams, s: WeaveSample): Vec3 {
   const [dx, dy] = yarnPerturbation(
-    s.warpUp, s.alongCoord, s.sigmaAcross,
-    params.fibresPerYarn, params.fibreCurvature, params.yarnCurvature, params.fibreSlope,
+    s.warpUp, s.alongCoord, s.sigmaAlong, s.sigmaAcross, s.floatLength,
+    params.fibresPerYarn, params.fibreCurvature, params.yarnCurvature, params.fibreSlope, s.floatEndless ? 0 : params.yarnCrimp,
   );
   return perturbedNormal(dx, dy);
 }

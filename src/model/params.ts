@@ -23,6 +23,7 @@ export interface FabricParams {
   fibreCurvature: number;
   yarnCurvature: number;
   fibreSlope: number;
+  yarnCrimp: number;
   warpDiffuse: string;
   warpSpecular: string;
   weftDiffuse: string;
@@ -182,6 +183,17 @@ export const parameterSpecs = {
     default: 0.5,
     step: 0.05,
     seed: 's_f in eqs. 3-4',
+  },
+  yarnCrimp: {
+    kind: 'number',
+    label: 'Yarn crimp',
+    meaning: 'Tilt of the normal where a float ends and its yarn dives under the crossing yarn, over the last half cell (0: the paper\'s flat float ends).',
+    unit: 'normal slope',
+    min: 0,
+    max: 0.95,
+    default: 0,
+    step: 0.01,
+    seed: 'Weft extension (not in the seed)',
   },
   warpDiffuse: {
     kind: 'color',

@@ -5,10 +5,11 @@ import type { WeavePattern } from './params.ts';
 
 /**
  * Per-cell table derived from a pattern, exactly what the GPU pattern texture holds (one RGBA16UI
- * texel a cell): [warpUp, floatStart, floatLength, 0].
+ * texel a cell): [warpUp, floatStart, floatLength, endless].
  * A float is the run of consecutive cells where the same yarn stays on top: along the column
  * (v) for warp-up cells, along the row (u) for weft-up cells. floatStart counts the cells
- * from the float's first cell to this one; floatLength is the run's length in cells.
+ * from the float's first cell to this one; floatLength is the run's length in cells; endless is 1
+ * when the yarn stays on top through the whole repeat (its float has no ends).
  */
 export interface WeaveTable {
   width: number;
@@ -39,13 +40,16 @@ export function buildWeaveTable(pattern: WeavePattern): WeaveTable {
       while (fwd < n - 1 && same(fwd + 1)) fwd++;
       let start = back;
       let length = back + fwd + 1;
-      if (length > n) length = n;
-      if (length === n) start = warp ? j : i;
+      const endless = length >= 2 * n - 1;
+      if (endless) {
+        length = n;
+        start = warp ? j : i;
+      }
       const o = (j * W + i) * 4;
       texels[o] = warp ? 1 : 0;
       texels[o + 1] = start;
       texels[o + 2] = length;
-      texels[o + 3] = 0;
+      texels[o + 3] = endless ? 1 : 0;
     }
   }
   return { width: W, height: H, texels };
@@ -69,6 +73,8 @@ export interface WeaveSample {
   alongCoord: number;
   /** Length of the float in cells. */
   floatLength: number;
+  /** The yarn stays on top through the whole repeat: its float has no ends. */
+  floatEndless: boolean;
 }
 
 /**
@@ -98,6 +104,7 @@ export function weaveLookup(table: WeaveTable, threadsPerUnit: readonly [number,
     sigmaAcross: 2 * across - 1,
     alongCoord: along,
     floatLength,
+    floatEndless: table.texels[o + 3] === 1,
   };
 }
 

@@ -28,15 +28,31 @@ export const MAX_PERTURBATION_SLOPE = 0.995;
 export function yarnPerturbation(
   warpUp: boolean,
   alongCoord: number,
+  sigmaAlong: number,
   sigmaAcross: number,
+  floatLength: number,
   fibresPerYarn: number,
   fibreCurvature: number,
   yarnCurvature: number,
   fibreSlope: number,
+  yarnCrimp: number,
 ): [number, number] {
   const fibre = fibreCurvature * (2 * fract(fibresPerYarn * (alongCoord - fibreSlope * sigmaAcross)) - 1);
   const yarn = yarnCurvature * sigmaAcross;
-  return warpUp ? [yarn, fibre] : [fibre, yarn];
+  const along = fibre + crimpSlope(sigmaAlong, floatLength, yarnCrimp);
+  return warpUp ? [yarn, along] : [along, yarn];
+}
+
+/**
+ * Weft extension (not in the seed): yarn crimp. Where a float ends, its yarn dives under the
+ * crossing yarn; over the last half cell the normal tilts towards the float's end, ramping from 0
+ * to `yarnCrimp`. d is the distance to the nearer end in cells, (1 - |sigma_along|) L / 2.
+ * yarnCrimp = 0 gives the seed's model exactly.
+ */
+export function crimpSlope(sigmaAlong: number, floatLength: number, yarnCrimp: number): number {
+  const d = (1 - Math.abs(sigmaAlong)) * 0.5 * floatLength;
+  const ramp = Math.min(Math.max(1 - 2 * d, 0), 1);
+  return yarnCrimp * Math.sign(sigmaAlong) * ramp;
 }
 
 /**

@@ -14,6 +14,7 @@ struct FabricParams {
   float fibreCurvature;
   float yarnCurvature;
   float fibreSlope;
+  float yarnCrimp;
   vec3 warpDiffuse;
   vec3 warpSpecular;
   vec3 weftDiffuse;
@@ -40,8 +41,8 @@ YarnFrame yarnFrame(bool warpUp, vec3 N) {
 }
 
 vec3 yarnNormal(FabricParams p, WeaveSample s) {
-  vec2 d = yarnPerturbation(s.warpUp, s.alongCoord, s.sigmaAcross,
-                            p.fibresPerYarn, p.fibreCurvature, p.yarnCurvature, p.fibreSlope);
+  vec2 d = yarnPerturbation(s.warpUp, s.alongCoord, s.sigmaAlong, s.sigmaAcross, s.floatLength,
+                            p.fibresPerYarn, p.fibreCurvature, p.yarnCurvature, p.fibreSlope, s.floatEndless ? 0.0 : p.yarnCrimp);
   return perturbedNormal(d.x, d.y);
 }
 

@@ -1,5 +1,5 @@
 // GLSL twin of src/model/weave.ts. The weave table is an RGBA16UI texture, one texel a cell:
-// (warpUp, floatStart, floatLength, 0), built on the CPU by buildWeaveTable().
+// (warpUp, floatStart, floatLength, endless), built on the CPU by buildWeaveTable().
 export const weaveGlsl = /* glsl */ `
 struct WeaveSample {
   bool warpUp;
@@ -8,6 +8,7 @@ struct WeaveSample {
   float sigmaAcross;
   float alongCoord;
   float floatLength;
+  bool floatEndless;
 };
 
 // Non-negative remainder of a whole number x by n, exact in float32 for |x| < 2^24.
@@ -36,6 +37,7 @@ WeaveSample weaveLookup(highp usampler2D weave, vec2 threadsPerUnit, vec2 uv) {
   s.sigmaAlong = 2.0 * (float(t.y) + along) / s.floatLength - 1.0;
   s.sigmaAcross = 2.0 * across - 1.0;
   s.alongCoord = along;
+  s.floatEndless = t.w == 1u;
   return s;
 }
 `;

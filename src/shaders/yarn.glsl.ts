@@ -11,11 +11,19 @@ export const yarnGlsl = /* glsl */ `
 #define WEFT_NOISE_SEED ${WEFT_NOISE_SEED >>> 0}u
 
 // Seed eqs. 3 (weft) and 4 (warp); the fibre slope acts across the yarn (docs/MODEL.md).
-vec2 yarnPerturbation(bool warpUp, float alongCoord, float sigmaAcross, float fibresPerYarn,
-                      float fibreCurvature, float yarnCurvature, float fibreSlope) {
+// Weft extension: yarn crimp, the tilt over the last half cell of a float.
+float crimpSlope(float sigmaAlong, float floatLength, float yarnCrimp) {
+  float d = (1.0 - abs(sigmaAlong)) * 0.5 * floatLength;
+  float ramp = clamp(1.0 - 2.0 * d, 0.0, 1.0);
+  return yarnCrimp * sign(sigmaAlong) * ramp;
+}
+
+vec2 yarnPerturbation(bool warpUp, float alongCoord, float sigmaAlong, float sigmaAcross, float floatLength,
+                      float fibresPerYarn, float fibreCurvature, float yarnCurvature, float fibreSlope, float yarnCrimp) {
   float fibre = fibreCurvature * (2.0 * fract(fibresPerYarn * (alongCoord - fibreSlope * sigmaAcross)) - 1.0);
   float yarn = yarnCurvature * sigmaAcross;
-  return warpUp ? vec2(yarn, fibre) : vec2(fibre, yarn);
+  float along = fibre + crimpSlope(sigmaAlong, floatLength, yarnCrimp);
+  return warpUp ? vec2(yarn, along) : vec2(along, yarn);
 }
 
 // (dx, dy, sqrt(1 - dx^2 - dy^2)) with the slope clamped (the seed's sqrt(1 - dx - dy) is a typo).

@@ -12,6 +12,7 @@ export interface FabricUniformStruct {
   fibreCurvature: number;
   yarnCurvature: number;
   fibreSlope: number;
+  yarnCrimp: number;
   warpDiffuse: THREE.Vector3;
   warpSpecular: THREE.Vector3;
   weftDiffuse: THREE.Vector3;
@@ -29,6 +30,7 @@ export function createFabricUniformStruct(): FabricUniformStruct {
     fibreCurvature: 0,
     yarnCurvature: 0,
     fibreSlope: 0,
+    yarnCrimp: 0,
     warpDiffuse: new THREE.Vector3(),
     warpSpecular: new THREE.Vector3(),
     weftDiffuse: new THREE.Vector3(),
@@ -47,6 +49,7 @@ export function writeFabricUniforms(u: FabricUniformStruct, p: FabricParams): vo
   u.fibreCurvature = p.fibreCurvature;
   u.yarnCurvature = p.yarnCurvature;
   u.fibreSlope = p.fibreSlope;
+  u.yarnCrimp = p.yarnCrimp;
   u.warpDiffuse.fromArray(hexToLinear(p.warpDiffuse));
   u.warpSpecular.fromArray(hexToLinear(p.warpSpecular));
   u.weftDiffuse.fromArray(hexToLinear(p.weftDiffuse));

@@ -85,7 +85,7 @@ describe('alternating anisotropy (seed section 3.3)', () => {
     const p: FabricParams = {
       ...presets.plain,
       threadsPerUnitU: 10, threadsPerUnitV: 10,
-      fibreCurvature: 0, noiseAmount: 0,
+      fibreCurvature: 0, yarnCrimp: 0, noiseAmount: 0,
       warpDiffuse: '#808080', weftDiffuse: '#808080', warpSpecular: '#ffffff', weftSpecular: '#ffffff',
       exponentAlong: 80, exponentAcross: 3,
     };
@@ -133,6 +133,21 @@ describe('yarn geometry (seed eqs. 3-4)', () => {
     const mid = yarnNormal(p, weaveLookup(f.table, f.threadsPerUnit, [0.05, 0.05]));
     expect(left[0]).toBeLessThan(-0.45);
     expect(mid).toEqual([0, 0, 1]);
+  });
+});
+
+describe('yarn crimp (Weft extension)', () => {
+  it('tilts the normal towards the float\'s ends over their last half cell, and is off by default', () => {
+    const p = { ...presets.satin5, fibreCurvature: 0, yarnCurvature: 0, yarnCrimp: 0.4, threadsPerUnitU: 5, threadsPerUnitV: 5 };
+    const f = prepareFabric(p);
+    // Column 0 of the 5-harness satin: a warp float over picks 1..4 (V from 1 to 5).
+    const at = (V: number) => yarnNormal(p, weaveLookup(f.table, f.threadsPerUnit, [0.5 / 5, V / 5]));
+    expect(at(3)).toEqual([0, 0, 1]); // mid-float: flat
+    expect(at(4.5)[1]).toBeCloseTo(0, 12); // half a cell from the end: the ramp starts
+    expect(at(4.75)[1]).toBeCloseTo(0.2, 9);
+    expect(at(5 - 1e-9)[1]).toBeCloseTo(0.4, 6); // at the end it dives: tilted towards +v
+    expect(at(1 + 1e-9)[1]).toBeCloseTo(-0.4, 6);
+    expect(defaultParams().yarnCrimp).toBe(0);
   });
 });
 

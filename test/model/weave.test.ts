@@ -5,7 +5,7 @@ import { PLAIN_PATTERN } from '../../src/model/params.ts';
 
 const cell = (t: ReturnType<typeof buildWeaveTable>, i: number, j: number) => {
   const o = (j * t.width + i) * 4;
-  return { warpUp: t.texels[o] === 1, start: t.texels[o + 1], length: t.texels[o + 2] };
+  return { warpUp: t.texels[o] === 1, start: t.texels[o + 1], length: t.texels[o + 2], ...(t.texels[o + 3] ? { endless: true } : {}) };
 };
 
 describe('weave lookup', () => {
@@ -71,8 +71,8 @@ describe('weave lookup', () => {
 
   it('a yarn on top through the whole repeat floats over the whole repeat', () => {
     const t = buildWeaveTable({ rows: [[1, 0], [1, 1], [1, 0]] });
-    expect(cell(t, 0, 0)).toEqual({ warpUp: true, start: 0, length: 3 });
-    expect(cell(t, 0, 2)).toEqual({ warpUp: true, start: 2, length: 3 });
+    expect(cell(t, 0, 0)).toEqual({ warpUp: true, start: 0, length: 3, endless: true });
+    expect(cell(t, 0, 2)).toEqual({ warpUp: true, start: 2, length: 3, endless: true });
     expect(cell(t, 1, 0)).toEqual({ warpUp: false, start: 0, length: 1 });
   });
 

@@ -256,12 +256,20 @@ describe('scenes', () => {
           expect(Math.abs(centre.x)).toBeLessThan(1);
           expect(Math.abs(centre.y)).toBeLessThan(1);
           expect(Math.abs(centre.z)).toBeLessThan(1);
-          // Every fabric vertex the camera sees is in front of its near plane.
+          // No fabric vertex inside the view is cut by the near plane (close-ups may have cloth
+          // behind the camera, but never in front of it closer than `near`).
           const p = attr(geometry, 'position');
           const v = new THREE.Vector3();
           const viewMatrix = camera.matrixWorldInverse;
+          const tanY = Math.tan((camera.fov * Math.PI) / 360);
           let minDepth = Infinity;
-          for (let i = 0; i < p.count; i++) minDepth = Math.min(minDepth, -v.fromBufferAttribute(p, i).applyMatrix4(viewMatrix).z);
+          for (let i = 0; i < p.count; i++) {
+            v.fromBufferAttribute(p, i).applyMatrix4(viewMatrix);
+            const depth = -v.z;
+            if (depth <= 0) continue;
+            if (Math.abs(v.y) > depth * tanY || Math.abs(v.x) > depth * tanY * camera.aspect) continue;
+            minDepth = Math.min(minDepth, depth);
+          }
           expect(minDepth).toBeGreaterThan(camera.near);
         } else {
           // The horizon is in view, with the cloth below it and sky above.
@@ -315,15 +323,17 @@ describe('scenes', () => {
   });
 
   it('keeps uv proportional to metres on the sphere and the plane', () => {
-    expect(metresPerUv.sphere).toBeCloseTo(2 * Math.PI * sphereLayout.radius);
-    expect(metresPerUv.plane).toBe(1);
+    // One UV scale for every scene: presets mean the same physical density everywhere.
+    expect(metresPerUv.sphere).toBe(metresPerUv.drape);
+    expect(metresPerUv.plane).toBe(metresPerUv.drape);
     const sphere = buildScene('sphere', material, {});
     const uv = attr(sphere.mesh.geometry, 'uv');
+    const uMax = (2 * Math.PI * sphereLayout.radius) / metresPerUv.sphere;
     for (let i = 0; i < uv.count; i++) {
       expect(uv.getX(i)).toBeGreaterThanOrEqual(0);
-      expect(uv.getX(i)).toBeLessThanOrEqual(1);
+      expect(uv.getX(i)).toBeLessThanOrEqual(uMax + 1e-6);
       expect(uv.getY(i)).toBeGreaterThanOrEqual(0);
-      expect(uv.getY(i)).toBeLessThanOrEqual(1);
+      expect(uv.getY(i)).toBeLessThanOrEqual(uMax / 2 + 1e-6);
     }
     // Near the equator the cells are square in metres.
     const ratios = stretchRatios(sphere.mesh.geometry);
@@ -339,7 +349,7 @@ describe('scenes', () => {
 
     const plane = buildScene('plane', material, {});
     const planeRatios = stretchRatios(plane.mesh.geometry);
-    for (const r of planeRatios) expect(r).toBeCloseTo(1, 3);
+    for (const r of planeRatios) expect(r / metresPerUv.plane).toBeCloseTo(1, 3);
     const box = new THREE.Box3().setFromBufferAttribute(attr(plane.mesh.geometry, 'position'));
     expect(box.min.y).toBe(0);
     expect(box.max.y).toBe(0);

@@ -115,7 +115,7 @@ export interface WeftPageApi {
    * shadows and an environment map, then `changes` parameter changes with a render after each.
    * Returns GL errors seen and the program counts before and after the changes.
    */
-  materialStress(fabric: unknown, changes: number): Promise<{ glErrors: number[]; programsBefore: number; programsAfter: number; nanCount: number }>;
+  materialStress(fabric: unknown, changes: number): Promise<{ glErrors: number[]; programsBefore: number; programsAfter: number; materialVersionBefore: number; materialVersionAfter: number; nanCount: number }>;
 }
 
 declare global {

@@ -30,6 +30,7 @@ export async function materialStress(renderer: THREE.WebGLRenderer, fabric: Fabr
   renderer.render(built.scene, camera);
   check();
   const programsBefore = countPrograms(renderer);
+  const materialVersionBefore = material.version;
   for (let k = 0; k < changes; k++) {
     const t = k / Math.max(changes - 1, 1);
     material.setFabric({
@@ -46,11 +47,12 @@ export async function materialStress(renderer: THREE.WebGLRenderer, fabric: Fabr
   }
   check();
   const programsAfter = countPrograms(renderer);
+  const materialVersionAfter = material.version;
   const final = await renderToPng(renderer, built.scene, camera, 96, 96);
   check();
   built.dispose();
   point.dispose();
   spot.dispose();
   material.dispose();
-  return { glErrors, programsBefore, programsAfter, nanCount: final.nanCount };
+  return { glErrors, programsBefore, programsAfter, materialVersionBefore, materialVersionAfter, nanCount: final.nanCount };
 }

@@ -72,16 +72,17 @@ export const cameraPoses: Readonly<Record<SceneName, Readonly<Record<Distance, C
     far: { position: [1.55, 1.25, 2.05], target: [0, 0.26, 0] },
     // The top and the front side with its folds.
     mid: { position: [0.38, 0.95, 1.38], target: [0, 0.3, 0.15] },
-    // Close-up about 20 cm from the top, looking over the front edge.
-    near: { position: [0.09, 0.6, 0.5], target: [0.0, 0.42, 0.36] },
+    // Macro close-up about 7 cm from the top, looking over the front edge: at the presets'
+    // densities a thread spans a few dozen pixels, so yarns and fibres resolve.
+    near: { position: [0.03, 0.49, 0.43], target: [0.0, 0.455, 0.38] },
   },
   sphere: {
     // Whole sphere, small in frame.
     far: { position: [0, 0.6, 5.4], target: [0, 0, 0] },
     // Sphere fills the frame height.
     mid: { position: [0, 0.35, 1.5], target: [0, 0, 0] },
-    // Close-up of the surface, about 20 cm away, at an oblique angle.
-    near: { position: [0.14, 0.3, 0.63], target: [0.03, 0.08, 0.3] },
+    // Macro close-up of the surface, about 7 cm away, at an oblique angle.
+    near: { position: [0.112, 0.241, 0.506], target: [0.03, 0.08, 0.3] },
   },
   plane: {
     // Height above the cloth rises with distance; the horizon stays in view.

@@ -4,16 +4,23 @@
  */
 import * as THREE from 'three';
 
+/**
+ * Every fabric mesh of the test scenes uses the same UV scale, the drape's cloth side: one UV
+ * unit is 1.6 m along u and v, so a preset's threads per UV unit mean the same physical density
+ * on the drape, the sphere and the plane.
+ */
+export const SCENE_METRES_PER_UV = 1.6;
+
 export const sphereLayout = Object.freeze({
   radius: 0.5,
   widthSegments: 128,
   heightSegments: 64,
   /**
-   * u in [0, 1] goes once round the equator (pi m); v is three's v halved, so
-   * v in [0, 0.5] goes pole to pole (pi/2 m): one UV unit is pi metres both
-   * ways at the equator and weave cells are square there.
+   * u goes once round the equator (pi m) and v pole to pole (pi/2 m), scaled so that one UV
+   * unit is SCENE_METRES_PER_UV both ways at the equator, where weave cells are square:
+   * u in [0, pi / 1.6], v in [0, pi / 3.2].
    */
-  metresPerUv: 2 * Math.PI * 0.5,
+  metresPerUv: SCENE_METRES_PER_UV,
 });
 
 export const planeLayout = Object.freeze({
@@ -25,8 +32,8 @@ export const planeLayout = Object.freeze({
   behind: 4,
   widthSegments: 60,
   depthSegments: 200,
-  /** UVs are in metres. */
-  metresPerUv: 1,
+  /** UVs are metres / SCENE_METRES_PER_UV. */
+  metresPerUv: SCENE_METRES_PER_UV,
 });
 
 export function createSphereGeometry(): THREE.BufferGeometry {
@@ -46,7 +53,8 @@ export function createSphereGeometry(): THREE.BufferGeometry {
     tangents[4 * i + 3] = 1;
     // three shifts the pole vertices' u by half a segment (to -1/256 and
     // 1 + 1/256); clamp so that u stays in [0, 1].
-    uv.setXY(i, Math.min(1, Math.max(0, uv.getX(i))), 0.5 * uv.getY(i));
+    const k = (2 * Math.PI * radius) / sphereLayout.metresPerUv;
+    uv.setXY(i, k * Math.min(1, Math.max(0, uv.getX(i))), 0.5 * k * uv.getY(i));
   }
   uv.needsUpdate = true;
   geometry.setAttribute('tangent', new THREE.BufferAttribute(tangents, 4));
@@ -63,7 +71,8 @@ export function createPlaneGeometry(): THREE.BufferGeometry {
   geometry.rotateX(-Math.PI / 2);
   geometry.translate(0, 0, behind - depth / 2);
   const uv = geometry.getAttribute('uv') as THREE.BufferAttribute;
-  for (let i = 0; i < uv.count; i++) uv.setXY(i, uv.getX(i) * width, uv.getY(i) * depth);
+  const k = 1 / planeLayout.metresPerUv;
+  for (let i = 0; i < uv.count; i++) uv.setXY(i, uv.getX(i) * width * k, uv.getY(i) * depth * k);
   uv.needsUpdate = true;
   // Exactly flat (the rotation leaves ~1e-14 in y) with exact normals.
   const position = geometry.getAttribute('position') as THREE.BufferAttribute;
