@@ -4,6 +4,7 @@ import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { isArgsError, parseRenderArgs, type RenderRequest } from '../../src/cli/args.ts';
 import { presetNames, presets } from '../../src/model/presets.ts';
+import { parameterSpecs } from '../../src/model/params.ts';
 
 let dir: string;
 beforeAll(() => {
@@ -111,7 +112,7 @@ describe('parseRenderArgs', () => {
   it('rejects a params file with bad values, naming every problem', () => {
     expect(parse('--params', 'wrong.json')).toEqual({
       error: 'weft render: params file "wrong.json" has 3 problems: threadsPerUnitU: 0 is out of range [1, 20000] (threads / UV unit); warpDiffuse: "blue" is not an sRGB colour like "#1a2b3c"; unknown parameter "sheen"; known: ' +
-        'pattern, threadsPerUnitU, threadsPerUnitV, exponentAlong, exponentAcross, fresnelF0, fibresPerYarn, fibreCurvature, yarnCurvature, fibreSlope, warpDiffuse, warpSpecular, weftDiffuse, weftSpecular, noiseAmount',
+        Object.keys(parameterSpecs).join(', '),
     });
   });
 
