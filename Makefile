@@ -20,6 +20,7 @@ chromium:
 	else echo "No Chromium found. Install Chromium and set CHROMIUM_PATH=/path/to/chromium." >&2; exit 1; fi
 
 test: deps chromium
+	npx tsc -p tsconfig.model.json
 	npx tsc -p tsconfig.json --noEmit
 	npx vitest run
 
