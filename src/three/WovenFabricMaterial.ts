@@ -114,9 +114,28 @@ const fragmentSetup = /* glsl */ `
 }
 `;
 
+/**
+ * Anti-aliasing modes of the fabric shading (a define: changing it recompiles, once per mode).
+ *  - none: Kang 2010 as the seed implements it, one sample per pixel;
+ *  - lod: the seed's two-level LOD (section 4.1, eq. 5);
+ *  - prefilter: the seed's Algorithm 1, adaptive jittered supersampling in the shader;
+ *  - lod+prefilter: both (the seed's Table 1 configuration);
+ *  - analytic: Weft's footprint-prefiltered model, one shading sample per pixel.
+ */
+export const aaModes = ['none', 'lod', 'prefilter', 'lod+prefilter', 'analytic'] as const;
+export type AaMode = (typeof aaModes)[number];
+
+/** Debug views (a define): `lod` paints the LOD level / footprint per pixel (the seed's Fig. 4). */
+export const debugViews = ['none', 'lod'] as const;
+export type DebugView = (typeof debugViews)[number];
+
 export interface WovenFabricMaterialParameters extends THREE.MeshStandardMaterialParameters {
   /** Fabric parameters (validated); missing keys take the schema's defaults. */
   fabric?: Partial<FabricParams>;
+  /** Anti-aliasing mode (default 'none'). */
+  aaMode?: AaMode;
+  /** Debug view (default 'none'). */
+  debugView?: DebugView;
 }
 
 /** Version of the injected shader code; part of the program cache key. */
@@ -132,8 +151,11 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
     fabricIblRoughness: { value: number };
   };
 
+  private _aaMode: AaMode = 'none';
+  private _debugView: DebugView = 'none';
+
   constructor(parameters: WovenFabricMaterialParameters = {}) {
-    const { fabric, ...standard } = parameters;
+    const { fabric, aaMode, debugView, ...standard } = parameters;
     super();
     const params = assertParams({ ...defaultParams(), ...(fabric ?? {}) });
     this._fabric = params;
@@ -150,6 +172,33 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
     this.roughness = 1;
     this.setValues(standard);
     this.defines = { ...(this.defines ?? {}), USE_UV: '', WEFT_FABRIC: '' };
+    this.aaMode = aaMode ?? 'none';
+    this.debugView = debugView ?? 'none';
+  }
+
+  /** The anti-aliasing mode; setting it changes a define (one program per mode). */
+  get aaMode(): AaMode {
+    return this._aaMode;
+  }
+  set aaMode(mode: AaMode) {
+    const index = aaModes.indexOf(mode);
+    if (index < 0) throw new RangeError(`WovenFabricMaterial: unknown aaMode "${mode}"; choose one of ${aaModes.join(', ')}`);
+    if (mode === this._aaMode && this.defines!.WEFT_AA_MODE !== undefined) return;
+    this._aaMode = mode;
+    this.defines!.WEFT_AA_MODE = index;
+    this.needsUpdate = true;
+  }
+
+  get debugView(): DebugView {
+    return this._debugView;
+  }
+  set debugView(view: DebugView) {
+    const index = debugViews.indexOf(view);
+    if (index < 0) throw new RangeError(`WovenFabricMaterial: unknown debugView "${view}"; choose one of ${debugViews.join(', ')}`);
+    if (view === this._debugView && this.defines!.WEFT_DEBUG_VIEW !== undefined) return;
+    this._debugView = view;
+    this.defines!.WEFT_DEBUG_VIEW = index;
+    this.needsUpdate = true;
   }
 
   /** The current fabric parameters (a validated, frozen-by-convention object). */
@@ -202,12 +251,16 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
   }
 
   override customProgramCacheKey(): string {
-    return SHADER_VERSION;
+    return `${SHADER_VERSION}:${this._aaMode}:${this._debugView}`;
   }
 
   override copy(source: WovenFabricMaterial): this {
     super.copy(source);
-    if (source.isWovenFabricMaterial && this.fabricUniforms) this.setFabric(source.fabric);
+    if (source.isWovenFabricMaterial && this.fabricUniforms) {
+      this.setFabric(source.fabric);
+      this.aaMode = source.aaMode;
+      this.debugView = source.debugView;
+    }
     return this;
   }
 

@@ -1,4 +1,4 @@
 // weft/three: the three.js layer.
-export { WovenFabricMaterial, type WovenFabricMaterialParameters } from './WovenFabricMaterial.ts';
+export { WovenFabricMaterial, aaModes, debugViews, type AaMode, type DebugView, type WovenFabricMaterialParameters } from './WovenFabricMaterial.ts';
 export { runProbe, type ProbeCase } from './probe.ts';
 export { buildScene, createDrapeGeometry, sceneNames, distances, metresPerUv, type SceneName, type Distance, type FabricScene } from './scenes/index.ts';

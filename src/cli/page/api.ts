@@ -86,6 +86,10 @@ export interface FabricRenderParams {
   distance: 'near' | 'mid' | 'far';
   /** Image-based light from three's RoomEnvironment (default true). */
   environment?: boolean;
+  /** The material's anti-aliasing mode (src/three/WovenFabricMaterial.ts aaModes; default 'none'). */
+  aaMode?: 'none' | 'lod' | 'prefilter' | 'lod+prefilter' | 'analytic';
+  /** The material's debug view (default 'none'). */
+  debugView?: 'none' | 'lod';
 }
 
 /** One GPU probe case, cloth frame (see src/three/probe.ts). */

@@ -12,7 +12,7 @@ import { buildScene } from '../../three/scenes/index.ts';
 /** A WovenFabricMaterial on one of the fabric scenes (src/three/scenes). */
 export const fabricScene: SceneFactory = ({ width, height, params, renderer }) => {
   const p = params as FabricRenderParams;
-  const material = new WovenFabricMaterial({ fabric: assertParams(p.fabric) });
+  const material = new WovenFabricMaterial({ fabric: assertParams(p.fabric), aaMode: p.aaMode, debugView: p.debugView });
   const built = buildScene(p.scene, material, { distance: p.distance, aspect: width / height, renderer, environment: p.environment !== false });
   return {
     scene: built.scene,
