@@ -71,31 +71,54 @@ export function yarnNormal(params: FabricParams, s: WeaveSample): Vec3 {
 }
 
 /**
- * BRDF of the yarn on top at a weave sample, for a given shading normal N (cloth frame), split
- * into its diffuse and specular factors per channel; both already include the yarn's noise and
- * the specular includes the yarn occlusion. Zero below the cloth or below N.
+ * The Ashikhmin-Shirley BRDF of one yarn type (warp or weft frame) with explicit lobe exponents,
+ * colours (already scaled by the yarn's brightness) and occlusion: the one shading function that
+ * every mode calls, the unfiltered model and the filtered ones (src/model/filtered.ts).
+ * Zero below the cloth or below N.
  */
-export function yarnBrdf(f: PreparedFabric, s: WeaveSample, N: Vec3, wi: readonly number[], wo: readonly number[]): Vec3 {
+export function shadeYarn(
+  warpUp: boolean, N: Vec3, wi: readonly number[], wo: readonly number[],
+  nu: number, nv: number, F0: number, kd: readonly number[], ks: readonly number[], occlusion: number,
+): Vec3 {
+  if (wi[2] <= 0 || wo[2] <= 0 || dot(N, wi) <= 0 || dot(N, wo) <= 0) return [0, 0, 0];
+  const { T, B } = yarnFrame(warpUp, N);
+  const H = normalize([wi[0] + wo[0], wi[1] + wo[1], wi[2] + wo[2]]);
+  const D = D_AshikhminShirley(dot(N, H), dot(H, T), dot(H, B), nu, nv);
+  return shadeYarnD(N, wi, wo, D, F0, kd, ks, occlusion);
+}
+
+/** The rest of the yarn's BRDF for a given distribution value D (the seed's eq. 5 blends D alone). */
+export function shadeYarnD(
+  N: Vec3, wi: readonly number[], wo: readonly number[],
+  D: number, F0: number, kd: readonly number[], ks: readonly number[], occlusion: number,
+): Vec3 {
   if (wi[2] <= 0 || wo[2] <= 0) return [0, 0, 0];
   const NoL = dot(N, wi);
   const NoV = dot(N, wo);
   if (NoL <= 0 || NoV <= 0) return [0, 0, 0];
-  const p = f.params;
-  const { T, B } = yarnFrame(s.warpUp, N);
   const H = normalize([wi[0] + wo[0], wi[1] + wo[1], wi[2] + wo[2]]);
-  const NoH = dot(N, H);
   const HoL = dot(H, wi);
-  const D = D_AshikhminShirley(NoH, dot(H, T), dot(H, B), p.exponentAlong, p.exponentAcross);
-  const spec = Fr_AshikhminShirley(D, HoL, NoL, NoV) * F_Schlick(p.fresnelF0, HoL) * yarnOcclusion(N);
-  const diff = Fd_AshikhminShirley(p.fresnelF0, NoL, NoV);
-  const k = yarnBrightness(p.noiseAmount, s.yarnIndex, s.warpUp);
+  const spec = Fr_AshikhminShirley(D, HoL, NoL, NoV) * F_Schlick(F0, HoL) * occlusion;
+  const diff = Fd_AshikhminShirley(F0, NoL, NoV);
+  return [kd[0] * diff + ks[0] * spec, kd[1] * diff + ks[1] * spec, kd[2] * diff + ks[2] * spec];
+}
+
+/** Diffuse and specular colours of the yarn at a weave sample, with its noise brightness. */
+export function yarnColors(f: PreparedFabric, s: WeaveSample): { kd: Vec3; ks: Vec3 } {
+  const k = yarnBrightness(f.params.noiseAmount, s.yarnIndex, s.warpUp);
   const kd = s.warpUp ? f.warpDiffuse : f.weftDiffuse;
   const ks = s.warpUp ? f.warpSpecular : f.weftSpecular;
-  return [
-    (kd[0] * diff + ks[0] * spec) * k,
-    (kd[1] * diff + ks[1] * spec) * k,
-    (kd[2] * diff + ks[2] * spec) * k,
-  ];
+  return { kd: [kd[0] * k, kd[1] * k, kd[2] * k], ks: [ks[0] * k, ks[1] * k, ks[2] * k] };
+}
+
+/**
+ * BRDF of the yarn on top at a weave sample, for a given shading normal N (cloth frame): its
+ * colours with the yarn's noise, the seed's exponents, the yarn occlusion on the specular.
+ */
+export function yarnBrdf(f: PreparedFabric, s: WeaveSample, N: Vec3, wi: readonly number[], wo: readonly number[]): Vec3 {
+  const p = f.params;
+  const { kd, ks } = yarnColors(f, s);
+  return shadeYarn(s.warpUp, N, wi, wo, p.exponentAlong, p.exponentAcross, p.fresnelF0, kd, ks, yarnOcclusion(N));
 }
 
 /** The fabric's BRDF f(wi, wo) at uv (no cosine): reciprocal in wi and wo. */

@@ -1,0 +1,154 @@
+import { describe, expect, it } from 'vitest';
+import {
+  boxSawtooth, buildWeaveSat, evaluateFabric, evaluateFabricFiltered, evaluateFabricLod, evaluateFabricPrefilter,
+  lodAlpha, prepareFabric, presets, warpCoverageInBox, fract, normalize, type FabricParams, type Footprint, type Vec3,
+} from '../../src/model/index.ts';
+
+const isotropic = (cellsPerPixel: number, p: FabricParams): Footprint => ({
+  dUVdx: [cellsPerPixel / p.threadsPerUnitU, 0],
+  dUVdy: [0, cellsPerPixel / p.threadsPerUnitV],
+});
+
+/** Brute-force box average of evaluateFabric over the footprint box (n x n stratified midpoints). */
+function boxAverage(p: FabricParams, uv: [number, number], fp: Footprint, wi: Vec3, wo: Vec3, n = 160): Vec3 {
+  const bu = Math.abs(fp.dUVdx[0]) + Math.abs(fp.dUVdy[0]);
+  const bv = Math.abs(fp.dUVdx[1]) + Math.abs(fp.dUVdy[1]);
+  const sum: Vec3 = [0, 0, 0];
+  for (let a = 0; a < n; a++) {
+    for (let b = 0; b < n; b++) {
+      const e = evaluateFabric(p, { uv: [uv[0] + bu * ((a + 0.5) / n - 0.5), uv[1] + bv * ((b + 0.5) / n - 0.5)], wi, wo });
+      sum[0] += e[0]; sum[1] += e[1]; sum[2] += e[2];
+    }
+  }
+  return sum.map((v) => v / (n * n)) as Vec3;
+}
+
+const dirs: [Vec3, Vec3][] = [
+  [normalize([0.3, 0.2, 1]), normalize([-0.2, 0.1, 1])],
+  [normalize([0.6, -0.1, 0.5]), normalize([-0.5, 0.3, 0.7])],
+  [normalize([0, 0.7, 0.6]), normalize([0, -0.8, 0.5])],
+];
+
+describe('box-filtered sawtooth', () => {
+  it('matches brute-force averages of 2 fract(t) - 1 and its variance', () => {
+    for (const [t, w] of [[0.3, 0.1], [0.95, 0.2], [12.4, 3.7], [-5.2, 0.5], [1e5 + 0.25, 0.75]]) {
+      let m = 0, m2 = 0;
+      const n = 200000;
+      for (let k = 0; k < n; k++) {
+        const s = 2 * fract(t - w / 2 + (w * (k + 0.5)) / n) - 1;
+        m += s; m2 += s * s;
+      }
+      m /= n; m2 /= n;
+      const [mean, variance] = boxSawtooth(t, w);
+      expect(mean).toBeCloseTo(m, 4);
+      expect(variance).toBeCloseTo(m2 - m * m, 4);
+    }
+    expect(boxSawtooth(0.3, 0)).toEqual([2 * 0.3 - 1, 0]);
+  });
+});
+
+describe('exact coverage from the summed-area table', () => {
+  it('equals brute-force counting of warp area in boxes, wrapped and far from the origin', () => {
+    const p = presets.satin5;
+    const f = prepareFabric(p);
+    const sat = buildWeaveSat(f.table);
+    const W = f.table.width, H = f.table.height;
+    const up = (x: number, y: number) => f.table.texels[((((Math.floor(y) % H) + H) % H) * W + (((Math.floor(x) % W) + W) % W)) * 4] === 1;
+    for (const [u0, v0, du, dv] of [[0.2, 0.3, 1.7, 0.6], [4.5, 3.5, 2.2, 3.1], [-3.3, -1.1, 0.4, 7.9], [10000.25, 20000.5, 13.3, 2.2]]) {
+      let n = 0, inside = 0;
+      const m = 400;
+      for (let a = 0; a < m; a++) for (let b = 0; b < m; b++) { n++; if (up(u0 + (du * (a + 0.5)) / m, v0 + (dv * (b + 0.5)) / m)) inside++; }
+      expect(warpCoverageInBox(sat, W, H, u0, v0, u0 + du, v0 + dv)).toBeCloseTo(inside / n, 2);
+    }
+  });
+});
+
+describe("Weft's analytic prefilter (evaluateFabricFiltered)", () => {
+  it.each(['denim', 'redTwill', 'satin5', 'plain'] as const)('%s: converges to the unfiltered model as the footprint goes to zero', (name) => {
+    const p = presets[name];
+    for (const uv of [[0.0123, 0.0456], [0.3001, 0.7003]] as [number, number][]) {
+      for (const [wi, wo] of dirs) {
+        const exact = evaluateFabric(p, { uv, wi, wo });
+        const tiny = evaluateFabricFiltered(p, { uv, wi, wo }, isotropic(1e-6, p));
+        for (let c = 0; c < 3; c++) expect(tiny[c]).toBeCloseTo(exact[c], 9);
+        // and moves continuously away from it
+        const small = evaluateFabricFiltered(p, { uv, wi, wo }, isotropic(1e-3, p));
+        for (let c = 0; c < 3; c++) expect(Math.abs(small[c] - exact[c])).toBeLessThan(0.02 * exact[c] + 1e-4);
+      }
+    }
+  });
+
+  /**
+   * Stated tolerance: once the footprint covers several cells the analytic mode must be within
+   * TOLERANCE (relative, of the brightest channel) of the brute-force box average. The diffuse part
+   * comes within 4 %; the residual is the specular: the lobe widened by the slope variance is a
+   * Gaussian, while the yarn curvature spreads normals uniformly, whose convolution with the lobe
+   * has a flatter, lower peak (PREFILTER_NOTES.md, section 4: averaging normals is not averaging
+   * the BRDF). Measured: within 10 % for denim, red twill and plain; 18 % for the satin's narrow
+   * lobe at 4 cells near the mirror direction.
+   */
+  const TOLERANCE = 0.2;
+  it.each(['denim', 'redTwill', 'satin5', 'plain'] as const)('%s: converges to the box-filtered average as the footprint grows', (name) => {
+    const p = presets[name];
+    const rows: string[] = [];
+    for (const cells of [4, 16]) {
+      for (const uv of [[0.0123, 0.0456], [0.3001, 0.7003]] as [number, number][]) {
+        for (const [wi, wo] of dirs) {
+          const fp = isotropic(cells, p);
+          const ref = boxAverage(p, uv, fp, wi, wo);
+          const got = evaluateFabricFiltered(p, { uv, wi, wo }, fp);
+          const scale = Math.max(...ref);
+          const err = Math.max(...[0, 1, 2].map((c) => Math.abs(got[c] - ref[c]))) / scale;
+          rows.push(`${cells} cells: ${(100 * err).toFixed(1)} %`);
+          expect(err, `${name} ${cells} cells uv ${uv}`).toBeLessThan(TOLERANCE);
+        }
+      }
+    }
+    console.info(`${name} analytic vs box average: ${rows.join(', ')}`);
+  });
+});
+
+describe("the seed's LOD (eq. 5)", () => {
+  it('is the unfiltered model when a cell spans 8 pixels or more, and the flat weave at 4 or fewer', () => {
+    const p = presets.redTwill;
+    const flat = { ...p, fibreCurvature: 0, yarnCurvature: 0, yarnCrimp: 0 };
+    expect(lodAlpha([p.threadsPerUnitU, p.threadsPerUnitV], isotropic(1 / 8, p))).toBe(0);
+    expect(lodAlpha([p.threadsPerUnitU, p.threadsPerUnitV], isotropic(1 / 4, p))).toBe(1);
+    expect(lodAlpha([p.threadsPerUnitU, p.threadsPerUnitV], isotropic(1 / 5.66, p))).toBeCloseTo(0.5, 2);
+    for (const uv of [[0.0123, 0.0456], [0.3001, 0.7003]] as [number, number][]) {
+      for (const [wi, wo] of dirs) {
+        const near = evaluateFabricLod(p, { uv, wi, wo }, isotropic(0.05, p));
+        const exact = evaluateFabric(p, { uv, wi, wo });
+        const far = evaluateFabricLod(p, { uv, wi, wo }, isotropic(2, p));
+        const weave = evaluateFabric(flat, { uv, wi, wo });
+        for (let c = 0; c < 3; c++) {
+          expect(near[c]).toBeCloseTo(exact[c], 12);
+          expect(far[c]).toBeCloseTo(weave[c], 12);
+        }
+      }
+    }
+  });
+});
+
+describe("the seed's Algorithm 1", () => {
+  it('takes at least six samples and averages towards the box average', () => {
+    const p = presets.denim;
+    const uv: [number, number] = [0.3001, 0.7003];
+    const fp = isotropic(2, p);
+    const [wi, wo] = dirs[0];
+    const ref = boxAverage(p, uv, fp, wi, wo, 60);
+    const point = evaluateFabric(p, { uv, wi, wo });
+    let errPre = 0, errPoint = 0;
+    for (let seed = 0; seed < 64; seed++) {
+      const u: [number, number] = [uv[0] + seed * 0.0173, uv[1] + seed * 0.0311];
+      const r = boxAverage(p, u, fp, wi, wo, 40);
+      const got = evaluateFabricPrefilter(p, { uv: u, wi, wo }, fp, 1, seed, false);
+      const pt = evaluateFabric(p, { uv: u, wi, wo });
+      errPre += Math.abs(got[2] - r[2]);
+      errPoint += Math.abs(pt[2] - r[2]);
+    }
+    expect(errPre).toBeLessThan(0.6 * errPoint);
+    expect(ref[2]).toBeGreaterThan(0);
+    expect(point[2]).toBeGreaterThan(0);
+  });
+});
