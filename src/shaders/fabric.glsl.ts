@@ -3,6 +3,7 @@
 import { brdfGlsl } from './brdf.glsl.ts';
 import { weaveGlsl } from './weave.glsl.ts';
 import { yarnGlsl } from './yarn.glsl.ts';
+import { filteredGlsl } from './filtered.glsl.ts';
 
 export const fabricParamsGlsl = /* glsl */ `
 struct FabricParams {
@@ -20,6 +21,8 @@ struct FabricParams {
   vec3 weftDiffuse;
   vec3 weftSpecular;
   float noiseAmount;
+  // Derived on the CPU (fabricStatistics): crimp slope variance over warp and weft cells.
+  vec2 crimpVariance;
 };
 `;
 
@@ -46,22 +49,38 @@ vec3 yarnNormal(FabricParams p, WeaveSample s) {
   return perturbedNormal(d.x, d.y);
 }
 
-vec3 yarnBrdf(FabricParams p, WeaveSample s, vec3 N, vec3 wi, vec3 wo) {
+vec3 shadeYarnD(vec3 N, vec3 wi, vec3 wo, float D, float F0, vec3 kd, vec3 ks, float occlusion) {
   if (wi.z <= 0.0 || wo.z <= 0.0) return vec3(0.0);
   float NoL = dot(N, wi);
   float NoV = dot(N, wo);
   if (NoL <= 0.0 || NoV <= 0.0) return vec3(0.0);
-  YarnFrame fr = yarnFrame(s.warpUp, N);
   vec3 H = normalize(wi + wo);
-  float NoH = dot(N, H);
   float HoL = dot(H, wi);
-  float D = D_AshikhminShirley(NoH, dot(H, fr.T), dot(H, fr.B), p.exponentAlong, p.exponentAcross);
-  float spec = Fr_AshikhminShirley(D, HoL, NoL, NoV) * F_Schlick(p.fresnelF0, HoL) * yarnOcclusion(N);
-  float diff = Fd_AshikhminShirley(p.fresnelF0, NoL, NoV);
+  float spec = Fr_AshikhminShirley(D, HoL, NoL, NoV) * F_Schlick(F0, HoL) * occlusion;
+  float diff = Fd_AshikhminShirley(F0, NoL, NoV);
+  return kd * diff + ks * spec;
+}
+
+vec3 shadeYarn(bool warpUp, vec3 N, vec3 wi, vec3 wo, float nu, float nv, float F0, vec3 kd, vec3 ks, float occlusion) {
+  if (wi.z <= 0.0 || wo.z <= 0.0 || dot(N, wi) <= 0.0 || dot(N, wo) <= 0.0) return vec3(0.0);
+  YarnFrame fr = yarnFrame(warpUp, N);
+  vec3 H = normalize(wi + wo);
+  float D = D_AshikhminShirley(dot(N, H), dot(H, fr.T), dot(H, fr.B), nu, nv);
+  return shadeYarnD(N, wi, wo, D, F0, kd, ks, occlusion);
+}
+
+// Diffuse (rgb of the first) and specular colours of the yarn, with its noise brightness.
+void yarnColors(FabricParams p, WeaveSample s, out vec3 kd, out vec3 ks) {
   float k = yarnBrightness(p.noiseAmount, s.yarnIndex, s.warpUp);
-  vec3 kd = s.warpUp ? p.warpDiffuse : p.weftDiffuse;
-  vec3 ks = s.warpUp ? p.warpSpecular : p.weftSpecular;
-  return (kd * diff + ks * spec) * k;
+  kd = (s.warpUp ? p.warpDiffuse : p.weftDiffuse) * k;
+  ks = (s.warpUp ? p.warpSpecular : p.weftSpecular) * k;
+}
+
+vec3 yarnBrdf(FabricParams p, WeaveSample s, vec3 N, vec3 wi, vec3 wo) {
+  vec3 kd;
+  vec3 ks;
+  yarnColors(p, s, kd, ks);
+  return shadeYarn(s.warpUp, N, wi, wo, p.exponentAlong, p.exponentAcross, p.fresnelF0, kd, ks, yarnOcclusion(N));
 }
 
 vec3 fabricBrdf(FabricParams p, highp usampler2D weave, vec2 uv, vec3 wi, vec3 wo) {
@@ -74,4 +93,5 @@ vec3 evaluateFabric(FabricParams p, highp usampler2D weave, vec2 uv, vec3 wi, ve
   vec3 N = yarnNormal(p, s);
   return yarnBrdf(p, s, N, wi, wo) * max(dot(N, wi), 0.0);
 }
+${filteredGlsl}
 `;

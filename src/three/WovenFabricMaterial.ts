@@ -18,6 +18,7 @@ import { assertParams, defaultParams, mergeParams, type FabricParams } from '../
 import { fabricGlsl } from '../shaders/index.ts';
 import {
   createFabricUniformStruct,
+  createWeaveSatTexture,
   iblRoughness,
   updateWeaveTexture,
   writeFabricUniforms,
@@ -43,8 +44,23 @@ const fragmentPars = /* glsl */ `
 ${fabricGlsl}
 uniform FabricParams fabric;
 uniform highp usampler2D fabricWeave;
+uniform highp usampler2D fabricWeaveSat;
 uniform float fabricIblRoughness;
 varying vec4 vFabricTangent;
+
+#ifndef WEFT_AA_MODE
+#define WEFT_AA_MODE 0
+#endif
+#ifndef WEFT_DEBUG_VIEW
+#define WEFT_DEBUG_VIEW 0
+#endif
+// WEFT_AA_MODE: 0 none, 1 lod, 2 prefilter, 3 lod+prefilter, 4 analytic (aaModes).
+vec2 fabricDuvDx;   // the pixel footprint: uv derivatives (taken in uniform control flow)
+vec2 fabricDuvDy;
+float fabricAlpha;  // the seed's LOD alpha (mode 1)
+#if WEFT_AA_MODE == 4
+FilteredPixel fabricPixel;
+#endif
 
 // Per-fragment fabric state, set in main() and read by RE_Direct_WovenFabric.
 vec3 fabricTu;      // cloth x (along u, the weft direction), view space
@@ -74,13 +90,29 @@ void RE_Direct_WovenFabric(const in IncidentLight directLight, const in vec3 geo
                            const in PhysicalMaterial material, inout ReflectedLight reflectedLight) {
   vec3 wi = fabricToCloth(directLight.direction);
   vec3 wo = fabricToCloth(geometryViewDir);
-  vec3 f = yarnBrdf(fabric, fabricSample, fabricN, wi, wo);
-  reflectedLight.directDiffuse += f * max(dot(fabricN, wi), 0.0) * directLight.color;
+#if WEFT_AA_MODE == 1
+  vec3 kd;
+  vec3 ks;
+  yarnColors(fabric, fabricSample, kd, ks);
+  vec3 Nb = normalize(fabricN * (1.0 - fabricAlpha) + vec3(0.0, 0.0, fabricAlpha));
+  vec3 radiance = yarnBrdfLod(fabric, fabricSample.warpUp, fabricN, kd, ks, wi, wo, fabricAlpha) * max(dot(Nb, wi), 0.0);
+#elif WEFT_AA_MODE == 2 || WEFT_AA_MODE == 3
+  uvec2 px = uvec2(gl_FragCoord.xy);
+  vec3 radiance = evaluateFabricPrefilter(fabric, fabricWeave, vUv, wi, wo, fabricDuvDx, fabricDuvDy,
+                                          length(vViewPosition), px.x + 65536u * px.y, WEFT_AA_MODE == 3);
+#elif WEFT_AA_MODE == 4
+  vec3 radiance = shadeFilteredPixel(fabricPixel, fabric.fresnelF0, wi, wo);
+#else
+  vec3 radiance = yarnBrdf(fabric, fabricSample, fabricN, wi, wo) * max(dot(fabricN, wi), 0.0);
+#endif
+  reflectedLight.directDiffuse += radiance * directLight.color;
 }
 `;
 
 const fragmentSetup = /* glsl */ `
 #include <lights_physical_fragment>
+fabricDuvDx = dFdx(vUv);
+fabricDuvDy = dFdy(vUv);
 {
   // The cloth frame in view space: geometric normal, tangent along u, bitangent along v.
   fabricNg = normalize(normal);
@@ -98,12 +130,28 @@ const fragmentSetup = /* glsl */ `
 
   fabricSample = weaveLookup(fabricWeave, fabric.threadsPerUnit, vUv);
   fabricN = yarnNormal(fabric, fabricSample);
+  vec3 kd;
+  vec3 ks;
+  yarnColors(fabric, fabricSample, kd, ks);
+  vec3 iblN = fabricN;
+  float iblOcclusion = yarnOcclusion(fabricN);
+  fabricAlpha = lodAlpha(fabric.threadsPerUnit, fabricDuvDx, fabricDuvDy);
+#if WEFT_AA_MODE == 1 || WEFT_AA_MODE == 3
+  iblN = normalize(fabricN * (1.0 - fabricAlpha) + vec3(0.0, 0.0, fabricAlpha));
+  iblOcclusion = iblN.z;
+#elif WEFT_AA_MODE == 4
+  fabricPixel = filteredPixel(fabric, fabricWeave, fabricWeaveSat, vUv, fabricDuvDx, fabricDuvDy);
+  float b = fabricPixel.beta;
+  float a = fabricPixel.warpCoverage;
+  iblN = normalize(mix(fabricPixel.N, vec3(0.0, 0.0, 1.0), b));
+  kd = mix(fabricPixel.kd, a * fabricPixel.cellKd[0] + (1.0 - a) * fabricPixel.cellKd[1], b);
+  ks = mix(fabricPixel.ks, a * fabricPixel.cellKs[0] + (1.0 - a) * fabricPixel.cellKs[1], b);
+  iblOcclusion = mix(fabricPixel.occlusion, a * fabricPixel.cellOcclusion.x + (1.0 - a) * fabricPixel.cellOcclusion.y, b);
+#endif
 
-  // three's IBL and hemisphere light see the perturbed normal and the yarn's colours.
-  normal = normalize(fabricN.x * fabricTu + fabricN.y * fabricTv + fabricN.z * fabricNg);
-  float k = yarnBrightness(fabric.noiseAmount, fabricSample.yarnIndex, fabricSample.warpUp);
-  vec3 kd = (fabricSample.warpUp ? fabric.warpDiffuse : fabric.weftDiffuse) * k;
-  vec3 ks = (fabricSample.warpUp ? fabric.warpSpecular : fabric.weftSpecular) * k * yarnOcclusion(fabricN);
+  // three's IBL and hemisphere light see the (filtered) yarn normal and the yarn's colours.
+  normal = normalize(iblN.x * fabricTu + iblN.y * fabricTv + iblN.z * fabricNg);
+  ks *= iblOcclusion;
   material.diffuseColor = kd;
   material.diffuseContribution = kd * (1.0 - fabric.fresnelF0);
   material.metalness = 0.0;
@@ -129,6 +177,24 @@ export type AaMode = (typeof aaModes)[number];
 export const debugViews = ['none', 'lod'] as const;
 export type DebugView = (typeof debugViews)[number];
 
+// Debug view 'lod' (the seed's Fig. 4): lighter where the weave level is drawn. For the analytic mode
+// it paints the footprint size on a log ramp from 1/64 cell (dark blue) to 4 cells (yellow).
+const debugFragment = /* glsl */ `
+#include <opaque_fragment>
+#if WEFT_DEBUG_VIEW == 1
+{
+#if WEFT_AA_MODE == 4
+  float fpCells = max((abs(fabricDuvDx.x) + abs(fabricDuvDy.x)) * fabric.threadsPerUnit.x,
+                      (abs(fabricDuvDx.y) + abs(fabricDuvDy.y)) * fabric.threadsPerUnit.y);
+  float t = clamp((log2(max(fpCells, 1e-6)) + 6.0) / 8.0, 0.0, 1.0);
+#else
+  float t = fabricAlpha;
+#endif
+  gl_FragColor = vec4(mix(vec3(0.05, 0.08, 0.35), vec3(1.0, 0.9, 0.3), t), 1.0);
+}
+#endif
+`;
+
 export interface WovenFabricMaterialParameters extends THREE.MeshStandardMaterialParameters {
   /** Fabric parameters (validated); missing keys take the schema's defaults. */
   fabric?: Partial<FabricParams>;
@@ -148,6 +214,7 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
   private readonly fabricUniforms: {
     fabric: { value: FabricUniformStruct };
     fabricWeave: { value: THREE.DataTexture };
+    fabricWeaveSat: { value: THREE.DataTexture };
     fabricIblRoughness: { value: number };
   };
 
@@ -164,6 +231,7 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
     this.fabricUniforms = {
       fabric: { value: struct },
       fabricWeave: { value: updateWeaveTexture(null, params) },
+      fabricWeaveSat: { value: createWeaveSatTexture(params) },
       fabricIblRoughness: { value: iblRoughness(params) },
     };
     // Standard-material properties that the fabric shading replaces are pinned so that three's
@@ -219,6 +287,8 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
     this.fabricUniforms.fabricIblRoughness.value = iblRoughness(r.params);
     if (r.params.pattern !== prev.pattern) {
       this.fabricUniforms.fabricWeave.value = updateWeaveTexture(this.fabricUniforms.fabricWeave.value, r.params);
+      this.fabricUniforms.fabricWeaveSat.value.dispose();
+      this.fabricUniforms.fabricWeaveSat.value = createWeaveSatTexture(r.params);
     }
     return this;
   }
@@ -234,6 +304,7 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
       .replace('#include <common>', `#include <common>\n${vertexPars}`)
       .replace('#include <fog_vertex>', vertexMain);
     shader.fragmentShader = shader.fragmentShader
+      .replace('#include <opaque_fragment>', debugFragment)
       .replace('#include <lights_physical_pars_fragment>', `#include <lights_physical_pars_fragment>\n${fragmentPars}\n#undef RE_Direct\n#define RE_Direct RE_Direct_WovenFabric`)
       .replace('#include <lights_physical_fragment>', fragmentSetup);
   }
@@ -266,6 +337,7 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
 
   override dispose(): void {
     this.fabricUniforms.fabricWeave.value.dispose();
+    this.fabricUniforms.fabricWeaveSat.value.dispose();
     super.dispose();
   }
 }

@@ -1,7 +1,7 @@
 // Fabric parameters -> GPU state: the FabricParams uniform struct and the weave-table texture.
 // Both are derived from the model (prepareFabric, buildWeaveTable), never retyped.
 import * as THREE from 'three';
-import { buildWeaveTable, hexToLinear, type FabricParams, type WeaveTable } from '../model/index.ts';
+import { buildWeaveTable, fabricStatistics, hexToLinear, patternSize, type FabricParams, type WeaveTable } from '../model/index.ts';
 
 export interface FabricUniformStruct {
   threadsPerUnit: THREE.Vector2;
@@ -18,6 +18,7 @@ export interface FabricUniformStruct {
   weftDiffuse: THREE.Vector3;
   weftSpecular: THREE.Vector3;
   noiseAmount: number;
+  crimpVariance: THREE.Vector2;
 }
 
 export function createFabricUniformStruct(): FabricUniformStruct {
@@ -36,6 +37,7 @@ export function createFabricUniformStruct(): FabricUniformStruct {
     weftDiffuse: new THREE.Vector3(),
     weftSpecular: new THREE.Vector3(),
     noiseAmount: 0,
+    crimpVariance: new THREE.Vector2(),
   };
 }
 
@@ -55,6 +57,7 @@ export function writeFabricUniforms(u: FabricUniformStruct, p: FabricParams): vo
   u.weftDiffuse.fromArray(hexToLinear(p.weftDiffuse));
   u.weftSpecular.fromArray(hexToLinear(p.weftSpecular));
   u.noiseAmount = p.noiseAmount;
+  u.crimpVariance.fromArray(fabricStatistics(p).crimpVariance);
 }
 
 /** The weave table as an RGBA16UI texture, one texel a cell, sampled with texelFetch. */
@@ -90,4 +93,18 @@ export function updateWeaveTexture(tex: THREE.DataTexture | null, p: FabricParam
 export function iblRoughness(p: FabricParams): number {
   const e = 2 / (1 / p.exponentAlong + 1 / p.exponentAcross);
   return Math.min(Math.max(Math.pow(2 / (e + 2), 0.25), 0.045), 1);
+}
+
+/** The pattern's summed-area table (src/model/filtered.ts buildWeaveSat) as an R32UI texture. */
+export function createWeaveSatTexture(p: FabricParams): THREE.DataTexture {
+  const { width, height } = patternSize(p.pattern);
+  const tex = new THREE.DataTexture(fabricStatistics(p).sat, width + 1, height + 1, THREE.RedIntegerFormat, THREE.UnsignedIntType);
+  tex.internalFormat = 'R32UI';
+  tex.minFilter = THREE.NearestFilter;
+  tex.magFilter = THREE.NearestFilter;
+  tex.generateMipmaps = false;
+  tex.flipY = false;
+  tex.unpackAlignment = 1;
+  tex.needsUpdate = true;
+  return tex;
 }

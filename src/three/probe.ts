@@ -4,17 +4,21 @@
 import * as THREE from 'three';
 import type { FabricParams } from '../model/index.ts';
 import { fabricGlsl } from '../shaders/index.ts';
-import { createFabricUniformStruct, updateWeaveTexture, writeFabricUniforms } from './fabricUniforms.ts';
+import { createFabricUniformStruct, createWeaveSatTexture, updateWeaveTexture, writeFabricUniforms } from './fabricUniforms.ts';
 
 export interface ProbeCase {
   uv: [number, number];
   wi: [number, number, number];
   wo: [number, number, number];
+  /** The pixel footprint (uv derivatives), for the filtered modes; zero when absent. */
+  dUVdx?: [number, number];
+  dUVdy?: [number, number];
 }
 
 /**
- * `body` is the body of `vec3 probe(vec2 uv, vec3 wi, vec3 wo)`, with the fabric GLSL, the
- * `fabric` uniform struct and the `fabricWeave` sampler in scope.
+ * `body` is the body of `vec3 probe(vec2 uv, vec3 wi, vec3 wo, vec2 dUVdx, vec2 dUVdy)`, with the
+ * fabric GLSL, the `fabric` uniform struct and the `fabricWeave` and `fabricWeaveSat` samplers in
+ * scope.
  * Returns three floats per case (rgb).
  */
 export function runProbe(renderer: THREE.WebGLRenderer, params: FabricParams, cases: ProbeCase[], body: string): Float32Array {
@@ -23,8 +27,8 @@ export function runProbe(renderer: THREE.WebGLRenderer, params: FabricParams, ca
   const n = cases.length;
   const width = Math.min(n, 1024);
   const rows = Math.ceil(n / width);
-  // Inputs: three texels per case (uv, wi, wo), laid out as three bands of `rows` rows.
-  const input = new Float32Array(width * rows * 3 * 4);
+  // Inputs: four texels per case (uv, wi, wo, footprint), laid out as four bands of `rows` rows.
+  const input = new Float32Array(width * rows * 4 * 4);
   cases.forEach((c, k) => {
     const x = k % width;
     const y = Math.floor(k / width);
@@ -32,15 +36,19 @@ export function runProbe(renderer: THREE.WebGLRenderer, params: FabricParams, ca
     put(0, c.uv);
     put(1, c.wi);
     put(2, c.wo);
+    const dx = c.dUVdx ?? [0, 0];
+    const dy = c.dUVdy ?? [0, 0];
+    input.set([dx[0], dx[1], dy[0], dy[1]], ((3 * rows + y) * width + x) * 4);
   });
-  const inputTex = new THREE.DataTexture(input, width, rows * 3, THREE.RGBAFormat, THREE.FloatType);
+  const inputTex = new THREE.DataTexture(input, width, rows * 4, THREE.RGBAFormat, THREE.FloatType);
   inputTex.needsUpdate = true;
   const fabric = createFabricUniformStruct();
   writeFabricUniforms(fabric, params);
   const weave = updateWeaveTexture(null, params);
+  const sat = createWeaveSatTexture(params);
   const material = new THREE.RawShaderMaterial({
     glslVersion: THREE.GLSL3,
-    uniforms: { fabric: { value: fabric }, fabricWeave: { value: weave }, probeInput: { value: inputTex }, probeRows: { value: rows } },
+    uniforms: { fabric: { value: fabric }, fabricWeave: { value: weave }, fabricWeaveSat: { value: sat }, probeInput: { value: inputTex }, probeRows: { value: rows } },
     vertexShader: /* glsl */ `
       in vec3 position;
       void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }`,
@@ -51,10 +59,11 @@ export function runProbe(renderer: THREE.WebGLRenderer, params: FabricParams, ca
       ${fabricGlsl}
       uniform FabricParams fabric;
       uniform highp usampler2D fabricWeave;
+      uniform highp usampler2D fabricWeaveSat;
       uniform highp sampler2D probeInput;
       uniform int probeRows;
       out vec4 outColor;
-      vec3 probe(vec2 uv, vec3 wi, vec3 wo) {
+      vec3 probe(vec2 uv, vec3 wi, vec3 wo, vec2 dUVdx, vec2 dUVdy) {
         ${body}
       }
       void main() {
@@ -62,7 +71,8 @@ export function runProbe(renderer: THREE.WebGLRenderer, params: FabricParams, ca
         vec2 uv = texelFetch(probeInput, ivec2(p.x, p.y), 0).xy;
         vec3 wi = texelFetch(probeInput, ivec2(p.x, p.y + probeRows), 0).xyz;
         vec3 wo = texelFetch(probeInput, ivec2(p.x, p.y + 2 * probeRows), 0).xyz;
-        outColor = vec4(probe(uv, wi, wo), 1.0);
+        vec4 fp = texelFetch(probeInput, ivec2(p.x, p.y + 3 * probeRows), 0);
+        outColor = vec4(probe(uv, wi, wo, fp.xy, fp.zw), 1.0);
       }`,
     depthTest: false,
     depthWrite: false,
@@ -92,5 +102,6 @@ export function runProbe(renderer: THREE.WebGLRenderer, params: FabricParams, ca
     material.dispose();
     inputTex.dispose();
     weave.dispose();
+    sat.dispose();
   }
 }

@@ -2,7 +2,10 @@
 // a float render target in headless Chromium, for every preset.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { startHarness, type Harness } from '../../src/cli/harness.ts';
-import { evaluateFabric, prepareFabric, presetNames, presets, weaveLookup, fract, type FabricParams } from '../../src/model/index.ts';
+import {
+  evaluateFabric, evaluateFabricFiltered, evaluateFabricLod, evaluateFabricPrefilter,
+  prepareFabric, presetNames, presets, weaveLookup, fract, type FabricParams, type Footprint,
+} from '../../src/model/index.ts';
 import type { ProbeCaseJson } from '../../src/cli/page/api.ts';
 
 /**
@@ -112,4 +115,75 @@ describe('GPU parity of evaluateFabric', () => {
     expect(worst).toBeLessThan(REL_TOL);
     expect(harness.errors).toEqual([]);
   });
+});
+
+/**
+ * The filtered modes: footprints from a twentieth of a cell to eight cells per pixel, anisotropic
+ * and rotated, near the origin (the cell-coordinate rounding of far uvs is covered above).
+ * Tolerance as above, plus 2e-5 absolute: the summed-area sums and the box sawtooth subtract
+ * quantities of order one, so their float32 results carry absolute errors of about 1e-6.
+ */
+function footprintCases(p: FabricParams, seed: number): (ProbeCaseJson & { dUVdx: [number, number]; dUVdy: [number, number] })[] {
+  const r = rng(seed);
+  return casesFor(p, seed)
+    .filter((c) => c.uv[0] < 5)
+    .slice(0, 1024)
+    .map((c) => {
+      const cells = Math.pow(2, -4.3 + r() * 7.3); // 1/20 to 8 cells per pixel
+      const angle = r() * Math.PI;
+      const stretch = 1 + 3 * r();
+      const dUVdx: [number, number] = [Math.fround((cells * Math.cos(angle) * stretch) / p.threadsPerUnitU), Math.fround((cells * Math.sin(angle) * stretch) / p.threadsPerUnitV)];
+      const dUVdy: [number, number] = [Math.fround((-cells * Math.sin(angle)) / p.threadsPerUnitU), Math.fround((cells * Math.cos(angle)) / p.threadsPerUnitV)];
+      return { ...c, dUVdx, dUVdy };
+    });
+}
+
+describe('GPU parity of the filtered modes', () => {
+  let harness: Harness;
+  beforeAll(async () => {
+    harness = await startHarness();
+  });
+  afterAll(async () => {
+    await harness?.close();
+  });
+
+  const modes = {
+    lod: { glsl: 'return evaluateFabricLod(fabric, fabricWeave, uv, wi, wo, dUVdx, dUVdy);', ref: (p: FabricParams, c: ProbeCaseJson, fp: Footprint) => evaluateFabricLod(p, c, fp) },
+    analytic: { glsl: 'return evaluateFabricFiltered(fabric, fabricWeave, fabricWeaveSat, uv, wi, wo, dUVdx, dUVdy);', ref: (p: FabricParams, c: ProbeCaseJson, fp: Footprint) => evaluateFabricFiltered(p, c, fp) },
+    prefilter: {
+      glsl: 'return evaluateFabricPrefilter(fabric, fabricWeave, uv, wi, wo, dUVdx, dUVdy, 1.5, uint(gl_FragCoord.x) + 7u, false);',
+      ref: (p: FabricParams, c: ProbeCaseJson, fp: Footprint, k: number) => evaluateFabricPrefilter(p, c, fp, 1.5, (k % 1024) + 7, false),
+    },
+  } as const;
+
+  for (const [mode, m] of Object.entries(modes)) {
+    it.each(['denim', 'redTwill', 'satin5', 'plain', 'irawanSilkShantung'] as const)(`${mode}: GLSL matches the reference: %s`, async (name) => {
+      const p = presets[name];
+      const cases = footprintCases(p, name.length * 104729 + mode.length);
+      const gpu = await harness.page.evaluate(([fabric, c, body]) => window.weft!.probe(fabric, c, body), [p, cases, m.glsl] as const);
+      let bad = 0;
+      let worst = 0;
+      for (let k = 0; k < cases.length; k++) {
+        const ref = m.ref(p, cases[k], cases[k], k);
+        for (let c = 0; c < 3; c++) {
+          const err = Math.abs(gpu[k * 3 + c] - ref[c]);
+          if (!(err <= REL_TOL * Math.abs(ref[c]) + 2e-5)) {
+            bad++;
+            if (bad < 4) console.error(`${mode} ${name} case ${k}: GPU ${gpu[k * 3 + c]}, reference ${ref[c]} (${JSON.stringify(cases[k])})`);
+          }
+          if (ref[c] > 1e-3) worst = Math.max(worst, err / ref[c]);
+        }
+      }
+      if (mode === 'prefilter') {
+        // Algorithm 1's jittered samples are placed in float32: one that lands within rounding of
+        // a cell edge or a fibre ridge shades the neighbouring yarn, and the adaptive stop may
+        // then take a different count. Such flips are allowed in at most 1 % of the values; the
+        // rest must match at the tolerance.
+        expect(bad).toBeLessThanOrEqual(0.01 * cases.length * 3);
+      } else {
+        expect(bad).toBe(0);
+        expect(worst).toBeLessThan(REL_TOL);
+      }
+    });
+  }
 });

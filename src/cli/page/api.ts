@@ -47,6 +47,16 @@ export interface RenderResult extends RenderSize {
   programs: number;
   /** Wall time in the page for the whole call, ms. */
   ms: number;
+  /**
+   * Coverage mask of the fabric mesh (FabricRenderParams.mask): one bit per pixel, 1 where the
+   * fabric is seen at the pixel centre, rows top to bottom, bit i of byte i >> 3 for pixel i
+   * (least significant bit first), base64. Decode with unpackMask (src/cli/bench/mask.ts).
+   */
+  mask?: string;
+  /** Scene renders averaged per pixel by the anti-aliasing pipeline (ssaa²; absent for the direct render). */
+  samplesPerPixel?: number;
+  /** Batch renders (FabricRenderParams.cameras / variants). */
+  batch?: FabricBatchResult;
 }
 
 export interface PageInfo {
@@ -70,6 +80,11 @@ export interface SceneSetup {
    * geometry, material and texture reachable from `scene` after rendering.
    */
   dispose?: () => void;
+  /**
+   * Draws the setup itself (e.g. the anti-aliasing pipeline of aa.ts) instead of the page's
+   * direct renderToPng; the renderer's size is set by it.
+   */
+  render?: () => Promise<Omit<RenderResult, 'ms'>>;
 }
 
 export interface SceneFactoryInput extends RenderSize {
@@ -90,6 +105,58 @@ export interface FabricRenderParams {
   aaMode?: 'none' | 'lod' | 'prefilter' | 'lod+prefilter' | 'analytic';
   /** The material's debug view (default 'none'). */
   debugView?: 'none' | 'lod';
+  /**
+   * N x N stratified jittered supersampling (1 to 16; src/cli/page/aa.ts): N² sub-pixel-jittered
+   * renders averaged in linear light, then one output transform. Setting it (or `post`) selects
+   * the anti-aliasing pipeline of aa.ts; 1 renders the pixel centres, like the direct render.
+   */
+  ssaa?: number;
+  /** three's post-process anti-aliasing after the render (default 'none'). */
+  post?: PostAaMode;
+  /** Also return a coverage mask of the fabric mesh (RenderResult.mask / FabricBatchResult.masks). */
+  mask?: boolean;
+  /** Override the scene's camera pose (metres, world space). */
+  camera?: CameraPoseJson;
+  /**
+   * Batch: render every pose of `cameras` (default: the one camera) for every variant of
+   * `variants` (default: one variant, the fields above) on one scene build; the images come back
+   * in RenderResult.batch, `png` is the first of them.
+   */
+  cameras?: CameraPoseJson[];
+  variants?: FabricVariant[];
+}
+
+/** Post-process anti-aliasing through three's passes: a 4-sample multisampled target, FXAA, SMAA. */
+export const postAaModes = ['none', 'msaa', 'fxaa', 'smaa'] as const;
+export type PostAaMode = (typeof postAaModes)[number];
+
+/** Largest FabricRenderParams.ssaa: 16 x 16 = 256 samples, the reference of shared/MEASURE.md. */
+export const MAX_PAGE_SSAA = 16;
+
+/** A camera pose: position and look-at target, metres, world space (up is +y). */
+export interface CameraPoseJson {
+  position: [number, number, number];
+  target: [number, number, number];
+}
+
+/** One image variant of a batch render; unset fields take the FabricRenderParams values. */
+export interface FabricVariant {
+  aaMode?: FabricRenderParams['aaMode'];
+  debugView?: FabricRenderParams['debugView'];
+  ssaa?: number;
+  post?: PostAaMode;
+}
+
+/** What a batch render (FabricRenderParams.cameras / variants) returns, variant-major. */
+export interface FabricBatchResult {
+  /** images[variant][camera]: PNG, base64. */
+  images: string[][];
+  /** NaN / infinite pixels of the linear (accumulated) render, [variant][camera]. */
+  nanCounts: number[][];
+  /** Coverage mask per camera (mask: true), as RenderResult.mask. */
+  masks?: string[];
+  /** Page wall time per variant (all cameras, compile included), ms. */
+  variantMs: number[];
 }
 
 /** One GPU probe case, cloth frame (see src/three/probe.ts). */

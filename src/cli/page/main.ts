@@ -65,7 +65,7 @@ function start(): void {
 
     const setup = await factory({ width, height, params: opts.params, renderer });
     try {
-      const result = await renderToPng(renderer, setup.scene, setup.camera, width, height);
+      const result = setup.render ? await setup.render() : await renderToPng(renderer, setup.scene, setup.camera, width, height);
       return { ...result, ms: Math.round(performance.now() - t0) };
     } finally {
       if (setup.dispose) setup.dispose();

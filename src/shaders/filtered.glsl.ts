@@ -1,0 +1,275 @@
+// GLSL twin of src/model/filtered.ts: the seed's LOD (eq. 5), its Algorithm 1, and Weft's
+// analytic footprint prefilter. Same names and argument order; the pattern's summed-area table is
+// an R32UI texture of (W + 1) x (H + 1) counts. Constants come from the TypeScript.
+import {
+  CELL_LEVEL_END,
+  CELL_LEVEL_START,
+  LOD_TEXELS_PER_CELL,
+  PREFILTER_MAX_SAMPLES,
+  PREFILTER_MIN_SAMPLES,
+  PREFILTER_THRESHOLD_METRES,
+} from '../model/filtered.ts';
+
+const f = (x: number) => (Number.isInteger(x) ? x.toFixed(1) : String(x));
+
+export const filteredGlsl = /* glsl */ `
+#define LOD_TEXELS_PER_CELL ${f(LOD_TEXELS_PER_CELL)}
+#define PREFILTER_MIN_SAMPLES ${PREFILTER_MIN_SAMPLES}
+#define PREFILTER_MAX_SAMPLES ${PREFILTER_MAX_SAMPLES}
+#define PREFILTER_THRESHOLD_METRES ${f(PREFILTER_THRESHOLD_METRES)}
+#define CELL_LEVEL_START ${f(CELL_LEVEL_START)}
+#define CELL_LEVEL_END ${f(CELL_LEVEL_END)}
+#define MIN_OCCLUSION 0.1
+
+// ---- the seed's LOD (section 4.1, eq. 5)
+
+float lodLevel(vec2 threadsPerUnit, vec2 dUVdx, vec2 dUVdy) {
+  float ax = length(dUVdx * threadsPerUnit);
+  float ay = length(dUVdy * threadsPerUnit);
+  return log2(max(max(ax, ay), 1e-30) * LOD_TEXELS_PER_CELL);
+}
+
+float lodAlpha(vec2 threadsPerUnit, vec2 dUVdx, vec2 dUVdy) {
+  return clamp(lodLevel(threadsPerUnit, dUVdx, dUVdy), 0.0, 1.0);
+}
+
+float D_yarn(bool warpUp, vec3 N, vec3 H, float nu, float nv) {
+  YarnFrame fr = yarnFrame(warpUp, N);
+  return D_AshikhminShirley(dot(N, H), dot(H, fr.T), dot(H, fr.B), nu, nv);
+}
+
+vec3 yarnBrdfLod(FabricParams p, bool warpUp, vec3 Np, vec3 kd, vec3 ks, vec3 wi, vec3 wo, float alpha) {
+  vec3 N = normalize(Np * (1.0 - alpha) + vec3(0.0, 0.0, alpha));
+  vec3 H = normalize(wi + wo);
+  float D = (1.0 - alpha) * D_yarn(warpUp, Np, H, p.exponentAlong, p.exponentAcross)
+          + alpha * D_yarn(warpUp, vec3(0.0, 0.0, 1.0), H, p.exponentAlong, p.exponentAcross);
+  return shadeYarnD(N, wi, wo, D, p.fresnelF0, kd, ks, N.z);
+}
+
+vec3 evaluateFabricLod(FabricParams p, highp usampler2D weave, vec2 uv, vec3 wi, vec3 wo, vec2 dUVdx, vec2 dUVdy) {
+  WeaveSample s = weaveLookup(weave, p.threadsPerUnit, uv);
+  float alpha = lodAlpha(p.threadsPerUnit, dUVdx, dUVdy);
+  vec3 Np = yarnNormal(p, s);
+  vec3 kd;
+  vec3 ks;
+  yarnColors(p, s, kd, ks);
+  vec3 r = yarnBrdfLod(p, s.warpUp, Np, kd, ks, wi, wo, alpha);
+  vec3 N = normalize(Np * (1.0 - alpha) + vec3(0.0, 0.0, alpha));
+  return r * max(dot(N, wi), 0.0);
+}
+
+// ---- the seed's Algorithm 1
+
+vec2 prefilterJitter(uint seed, int k) {
+  uint base = seed * 0x9e3779b1u + uint(2 * k);
+  uint a = hashU32(base);
+  uint b = hashU32(base + 1u);
+  return vec2(float(a >> 8), float(b >> 8)) / 16777216.0 - 0.5;
+}
+
+vec3 evaluateFabricPoint(FabricParams p, highp usampler2D weave, vec2 uv, vec3 wi, vec3 wo) {
+  return evaluateFabric(p, weave, uv, wi, wo);
+}
+
+vec3 evaluateFabricPrefilter(FabricParams p, highp usampler2D weave, vec2 uv, vec3 wi, vec3 wo, vec2 dUVdx, vec2 dUVdy,
+                             float viewDistance, uint seed, bool lod) {
+  float threshold = PREFILTER_THRESHOLD_METRES / max(viewDistance, 1e-6);
+  vec3 sum = lod ? evaluateFabricLod(p, weave, uv, wi, wo, dUVdx, dUVdy) : evaluateFabricPoint(p, weave, uv, wi, wo);
+  float count = 1.0;
+  for (int k = 0; k < PREFILTER_MAX_SAMPLES - 1; k++) {
+    vec3 last = sum / count;
+    vec2 r = prefilterJitter(seed, k);
+    vec2 u = uv + dUVdx * r.x + dUVdy * r.y;
+    sum += lod ? evaluateFabricLod(p, weave, u, wi, wo, dUVdx, dUVdy) : evaluateFabricPoint(p, weave, u, wi, wo);
+    count += 1.0;
+    if (count > float(PREFILTER_MIN_SAMPLES) && length(sum / count - last) < threshold) break;
+  }
+  return sum / count;
+}
+
+// ---- Weft's analytic prefilter
+
+vec2 boxSawtooth(float t, float w) {
+  if (w < 1e-4) return vec2(2.0 * fract(t) - 1.0, 0.0);
+  float a = t - 0.5 * w;
+  a -= floor(a);
+  float b = a + w;
+  float fa = fract(a);
+  float fb = fract(b);
+  float ga = 2.0 * fa - 1.0;
+  float gb = 2.0 * fb - 1.0;
+  float mean = ((fb * fb - fb) - (fa * fa - fa)) / w;
+  float meanSq = ((floor(b) / 3.0 + (gb * gb * gb + 1.0) / 6.0) - (floor(a) / 3.0 + (ga * ga * ga + 1.0) / 6.0)) / w;
+  return vec2(mean, max(meanSq - mean * mean, 0.0));
+}
+
+float weaveSatAt(highp usampler2D sat, int i, int j) {
+  return float(texelFetch(sat, ivec2(i, j), 0).x);
+}
+
+float weaveIntegral(highp usampler2D sat, float W, float H, float x, float y) {
+  int Wi = int(W);
+  int Hi = int(H);
+  float qx = floor(x / W);
+  float qy = floor(y / H);
+  float rx = x - qx * W;
+  float ry = y - qy * H;
+  int i = min(int(floor(rx)), Wi - 1);
+  int j = min(int(floor(ry)), Hi - 1);
+  float a = rx - float(i);
+  float b = ry - float(j);
+  float s00 = weaveSatAt(sat, i, j);
+  float s10 = weaveSatAt(sat, i + 1, j);
+  float s01 = weaveSatAt(sat, i, j + 1);
+  float s11 = weaveSatAt(sat, i + 1, j + 1);
+  float inner = s00 + a * (s10 - s00) + b * (s01 - s00) + a * b * (s11 - s10 - s01 + s00);
+  float sW0 = weaveSatAt(sat, Wi, j);
+  float sW1 = weaveSatAt(sat, Wi, j + 1);
+  float s0H = weaveSatAt(sat, i, Hi);
+  float s1H = weaveSatAt(sat, i + 1, Hi);
+  float fullCols = sW0 + b * (sW1 - sW0);
+  float fullRows = s0H + a * (s1H - s0H);
+  return qx * qy * weaveSatAt(sat, Wi, Hi) + qx * fullCols + qy * fullRows + inner;
+}
+
+float warpCoverageInBox(highp usampler2D sat, float W, float H, float u0, float v0, float u1, float v1) {
+  float du = max(u1 - u0, 1e-6);
+  float dv = max(v1 - v0, 1e-6);
+  float x0 = u0 - W * floor(u0 / W);
+  float y0 = v0 - H * floor(v0 / H);
+  float x1 = x0 + du;
+  float y1 = y0 + dv;
+  float c = (weaveIntegral(sat, W, H, x1, y1) - weaveIntegral(sat, W, H, x0, y1)
+           - weaveIntegral(sat, W, H, x1, y0) + weaveIntegral(sat, W, H, x0, y0)) / (du * dv);
+  return clamp(c, 0.0, 1.0);
+}
+
+float widenExponent(float e, float variance) {
+  return 1.0 / (1.0 / e + variance);
+}
+
+float meanOcclusion(float zMean, float variance) {
+  return sqrt(max(zMean * zMean - variance, MIN_OCCLUSION * MIN_OCCLUSION));
+}
+
+struct FilteredPixel {
+  float beta;
+  bool warpUp;
+  vec2 slope;
+  float varAlong;
+  float varAcross;
+  vec3 N;
+  float nu;
+  float nv;
+  vec3 kd;
+  vec3 ks;
+  float occlusion;
+  float warpCoverage;
+  vec2 cellVarAlong;
+  float cellVarAcross;
+  vec2 cellNu;
+  vec2 cellNv;
+  vec2 cellOcclusion;
+  vec3 cellKd[2];
+  vec3 cellKs[2];
+};
+
+FilteredPixel filteredPixel(FabricParams p, highp usampler2D weave, highp usampler2D sat, vec2 uv, vec2 dUVdx, vec2 dUVdy) {
+  FilteredPixel o;
+  vec2 tpu = p.threadsPerUnit;
+  float bu = (abs(dUVdx.x) + abs(dUVdy.x)) * tpu.x;
+  float bv = (abs(dUVdx.y) + abs(dUVdy.y)) * tpu.y;
+  o.beta = smoothstep(CELL_LEVEL_START, CELL_LEVEL_END, max(bu, bv));
+
+  WeaveSample s = weaveLookup(weave, tpu, uv);
+  float bA = s.warpUp ? bv : bu;
+  float bX = s.warpUp ? bu : bv;
+  float phase = p.fibresPerYarn * (s.alongCoord - p.fibreSlope * s.sigmaAcross);
+  vec2 saw = boxSawtooth(phase, p.fibresPerYarn * (bA + 2.0 * abs(p.fibreSlope) * bX));
+  float x = 0.5 * (s.sigmaAcross + 1.0);
+  float lo = max(0.0, x - 0.5 * bX);
+  float hi = min(1.0, x + 0.5 * bX);
+  float sigmaMean = lo + hi - 1.0;
+  float sigmaVar = (2.0 * (hi - lo)) * (2.0 * (hi - lo)) / 12.0;
+  float crimp = s.floatEndless ? 0.0 : p.yarnCrimp;
+  float crimpMean = crimpSlope(s.sigmaAlong, s.floatLength, crimp);
+  float inRamp = crimpMean != 0.0 ? 1.0 : 0.0;
+  float cr = 2.0 * crimp * min(bA, 0.5);
+  float crimpVar = inRamp * cr * cr / 12.0;
+  float alongMean = p.fibreCurvature * saw.x + crimpMean;
+  float alongVar = p.fibreCurvature * p.fibreCurvature * saw.y + crimpVar;
+  float acrossMean = p.yarnCurvature * sigmaMean;
+  float acrossVar = p.yarnCurvature * p.yarnCurvature * sigmaVar;
+  o.warpUp = s.warpUp;
+  o.slope = s.warpUp ? vec2(acrossMean, alongMean) : vec2(alongMean, acrossMean);
+  o.varAlong = alongVar;
+  o.varAcross = acrossVar;
+  o.N = perturbedNormal(o.slope.x, o.slope.y);
+  o.nu = widenExponent(p.exponentAlong, alongVar);
+  o.nv = widenExponent(p.exponentAcross, acrossVar);
+  yarnColors(p, s, o.kd, o.ks);
+  o.occlusion = meanOcclusion(o.N.z, alongVar + acrossVar);
+
+  ivec2 size = textureSize(weave, 0);
+  float U = uv.x * tpu.x;
+  float V = uv.y * tpu.y;
+  o.warpCoverage = warpCoverageInBox(sat, float(size.x), float(size.y), U - 0.5 * bu, V - 0.5 * bv, U + 0.5 * bu, V + 0.5 * bv);
+  float yarnVarAcross = p.yarnCurvature * p.yarnCurvature / 3.0;
+  float fibreVar = p.fibreCurvature * p.fibreCurvature / 3.0;
+  float meanBrightness = 1.0 - 0.5 * p.noiseAmount;
+  o.cellVarAlong = vec2(fibreVar) + p.crimpVariance;
+  o.cellVarAcross = yarnVarAcross;
+  o.cellNu = vec2(widenExponent(p.exponentAlong, o.cellVarAlong.x), widenExponent(p.exponentAlong, o.cellVarAlong.y));
+  o.cellNv = vec2(widenExponent(p.exponentAcross, yarnVarAcross));
+  o.cellOcclusion = vec2(meanOcclusion(1.0, o.cellVarAlong.x + yarnVarAcross), meanOcclusion(1.0, o.cellVarAlong.y + yarnVarAcross));
+  o.cellKd[0] = p.warpDiffuse * meanBrightness;
+  o.cellKd[1] = p.weftDiffuse * meanBrightness;
+  o.cellKs[0] = p.warpSpecular * meanBrightness;
+  o.cellKs[1] = p.weftSpecular * meanBrightness;
+  return o;
+}
+
+vec3 shadeYarnFiltered(bool warpUp, vec2 slope, float varAlong, float varAcross, vec3 wi, vec3 wo,
+                       float nu, float nv, float F0, vec3 kd, vec3 ks, float occlusion) {
+  if (wi.z <= 0.0 || wo.z <= 0.0) return vec3(0.0);
+  vec3 N = perturbedNormal(slope.x, slope.y);
+  vec3 spec = shadeYarn(warpUp, N, wi, wo, nu, nv, F0, vec3(0.0), ks, occlusion);
+  float cs = max(dot(N, wi), 0.0);
+  float sA = sqrt(varAlong);
+  float sX = sqrt(varAcross);
+  float diff = 0.0;
+  for (int k = 0; k < 4; k++) {
+    float a = (k & 1) == 0 ? -1.0 : 1.0;
+    float b = (k & 2) == 0 ? -1.0 : 1.0;
+    float dx = slope.x + (warpUp ? a * sX : b * sA);
+    float dy = slope.y + (warpUp ? b * sA : a * sX);
+    vec3 n = perturbedNormal(dx, dy);
+    float NoL = dot(n, wi);
+    float NoV = dot(n, wo);
+    if (NoL > 0.0 && NoV > 0.0) diff += 0.25 * Fd_AshikhminShirley(F0, NoL, NoV) * NoL;
+  }
+  return kd * diff + spec * cs;
+}
+
+vec3 shadeFilteredPixel(FilteredPixel fp, float F0, vec3 wi, vec3 wo) {
+  vec3 o = vec3(0.0);
+  if (fp.beta < 1.0) {
+    o += (1.0 - fp.beta) * shadeYarnFiltered(fp.warpUp, fp.slope, fp.varAlong, fp.varAcross, wi, wo, fp.nu, fp.nv, F0, fp.kd, fp.ks, fp.occlusion);
+  }
+  if (fp.beta > 0.0) {
+    if (fp.warpCoverage > 0.0) {
+      o += fp.beta * fp.warpCoverage * shadeYarnFiltered(true, vec2(0.0), fp.cellVarAlong.x, fp.cellVarAcross, wi, wo,
+                                                         fp.cellNu.x, fp.cellNv.x, F0, fp.cellKd[0], fp.cellKs[0], fp.cellOcclusion.x);
+    }
+    if (fp.warpCoverage < 1.0) {
+      o += fp.beta * (1.0 - fp.warpCoverage) * shadeYarnFiltered(false, vec2(0.0), fp.cellVarAlong.y, fp.cellVarAcross, wi, wo,
+                                                                 fp.cellNu.y, fp.cellNv.y, F0, fp.cellKd[1], fp.cellKs[1], fp.cellOcclusion.y);
+    }
+  }
+  return o;
+}
+
+vec3 evaluateFabricFiltered(FabricParams p, highp usampler2D weave, highp usampler2D sat, vec2 uv, vec3 wi, vec3 wo, vec2 dUVdx, vec2 dUVdy) {
+  return shadeFilteredPixel(filteredPixel(p, weave, sat, uv, dUVdx, dUVdy), p.fresnelF0, wi, wo);
+}
+`;
