@@ -28,7 +28,7 @@ studio: deps
 	npx vite --config vite.config.ts --host 127.0.0.1 --port 5173 --strictPort
 
 bless: deps chromium
-	WEFT_BLESS=1 npx vitest run test/three/golden.test.ts
+	WEFT_BLESS=1 npx vitest run test/three/golden.test.ts test/three/golden-modes.test.ts
 
 typecheck: deps
 	npx tsc -p tsconfig.json --noEmit

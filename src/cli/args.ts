@@ -8,6 +8,8 @@ import { Command, CommanderError } from 'commander';
 import { findPreset, mergeParams, presetNames, type FabricParams } from '../model/index.ts';
 import { distances as DISTANCES, sceneNames as SCENES, type Distance, type SceneName } from '../three/scenes/index.ts';
 
+import { aaModes, debugViews, type AaMode, type DebugView } from '../three/WovenFabricMaterial.ts';
+
 export { SCENES, DISTANCES, type SceneName, type Distance };
 
 /** Largest supersampling factor per axis (the render is ssaa^2 times the pixels). */
@@ -23,6 +25,8 @@ export const RENDER_DEFAULTS = Object.freeze({
   height: 720,
   distance: 'far' as Distance,
   ssaa: 3,
+  aa: 'analytic' as AaMode,
+  debug: 'none' as DebugView,
 });
 
 export interface RenderRequest {
@@ -41,6 +45,10 @@ export interface RenderRequest {
   fabric: FabricParams;
   /** Supersampling per axis: the image is rendered ssaa times larger and box-filtered down. */
   ssaa: number;
+  /** The material's anti-aliasing mode. */
+  aa: AaMode;
+  /** The material's debug view. */
+  debug: DebugView;
   /** --params resolved against the working directory, when given. */
   paramsPath?: string;
 }
@@ -71,6 +79,8 @@ export interface RawRenderOptions {
   params?: string;
   distance: string;
   ssaa: string;
+  aa: string;
+  debug: string;
 }
 
 const PREFIX = 'weft render: ';
@@ -85,7 +95,9 @@ export function defineRenderOptions(cmd: Command): Command {
     .option('--out <file.png>', 'output PNG (default: <preset>-<scene>.png)')
     .option('--params <file.json>', 'JSON file of fabric parameters overriding the preset')
     .option('--distance <distance>', `camera distance: ${DISTANCES.join(', ')}`, RENDER_DEFAULTS.distance)
-    .option('--ssaa <n>', `supersampling per axis, 1..${MAX_SSAA} (1 = the raw one-sample shader)`, String(RENDER_DEFAULTS.ssaa));
+    .option('--ssaa <n>', `supersampling per axis, 1..${MAX_SSAA} (1 = the raw one-sample shader)`, String(RENDER_DEFAULTS.ssaa))
+    .option('--aa <mode>', `the fabric's anti-aliasing: ${aaModes.join(', ')}`, RENDER_DEFAULTS.aa)
+    .option('--debug <view>', `debug view: ${debugViews.join(', ')} (lod: the LOD level / footprint per pixel)`, RENDER_DEFAULTS.debug);
 }
 
 function parseSize(name: string, value: string): number | ArgsError {
@@ -140,6 +152,10 @@ export function validateRenderOptions(raw: RawRenderOptions, opts: ParseRenderAr
   if (typeof height !== 'number') return height;
   const distance = oneOf('distance', raw.distance, DISTANCES);
   if (typeof distance !== 'string') return distance;
+  const aa = oneOf('aa mode', raw.aa, aaModes);
+  if (typeof aa !== 'string') return aa;
+  const debug = oneOf('debug view', raw.debug, debugViews);
+  if (typeof debug !== 'string') return debug;
   const ssaa = Number(raw.ssaa);
   if (!/^[0-9]+$/.test(raw.ssaa) || ssaa < 1 || ssaa > MAX_SSAA) {
     return { error: `${PREFIX}--ssaa must be an integer from 1 to ${MAX_SSAA}, got "${raw.ssaa}"` };
@@ -156,7 +172,7 @@ export function validateRenderOptions(raw: RawRenderOptions, opts: ParseRenderAr
     return { error: `${PREFIX}cannot write "${out}": directory "${dirname(out)}" does not exist` };
   }
 
-  const request: RenderRequest = { preset, scene, width, height, out, outPath, distance, ssaa, fabric: base };
+  const request: RenderRequest = { preset, scene, width, height, out, outPath, distance, ssaa, aa, debug, fabric: base };
   if (raw.params !== undefined) {
     const paramsPath = resolve(cwd, raw.params);
     const params = readParams(raw.params, paramsPath);

@@ -64,13 +64,13 @@ export async function runRender(request: RenderRequest, io: CliIo = processIo): 
   const harness = await startHarness({ executablePath });
   try {
     const n = request.ssaa;
-    io.stderr(`rendering ${request.preset} on ${request.scene} (${request.distance}) at ${request.width}x${request.height}${n > 1 ? `, ${n}x${n} supersampled` : ''}…\n`);
+    io.stderr(`rendering ${request.preset} on ${request.scene} (${request.distance}, ${request.aa}) at ${request.width}x${request.height}${n > 1 ? `, ${n}x${n} supersampled` : ''}…\n`);
     const result = await harness.render({
       width: request.width * n,
       height: request.height * n,
       scene: 'fabric',
       toneMapping: RENDER_TONE_MAPPING,
-      params: { fabric: request.fabric, scene: request.scene, distance: request.distance },
+      params: { fabric: request.fabric, scene: request.scene, distance: request.distance, aaMode: request.aa, debugView: request.debug },
     });
     const png = n > 1 ? encodePng(downsampleSrgb(decodePng(result.pngBuffer), n)) : result.pngBuffer;
     await writeFile(request.outPath, png);

@@ -13,7 +13,7 @@ import {
   type NumberSpec,
   type PresetName,
 } from '../model/index.ts';
-import { WovenFabricMaterial } from '../three/WovenFabricMaterial.ts';
+import { aaModes, debugViews, WovenFabricMaterial, type AaMode, type DebugView } from '../three/WovenFabricMaterial.ts';
 import { buildScene, distances, sceneNames, type Distance, type FabricScene, type SceneName } from '../three/scenes/index.ts';
 
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
@@ -40,7 +40,7 @@ const state = {
   scene: 'drape' as SceneName,
   distance: 'far' as Distance,
 };
-const material = new WovenFabricMaterial({ fabric: presets[state.preset] });
+const material = new WovenFabricMaterial({ fabric: presets[state.preset], aaMode: 'analytic' });
 let current: FabricScene | null = null;
 let controls: OrbitControls | null = null;
 
@@ -140,6 +140,18 @@ function setParam(change: Partial<FabricParams>): boolean {
 fill($('preset'), presetNames, (v) => presetLabels[v as PresetName], state.preset);
 fill($('scene'), sceneNames, (v) => v, state.scene);
 fill($('distance'), distances, (v) => v, state.distance);
+const aaLabels: Record<AaMode, string> = {
+  none: 'none (Kang 2010, 1 sample)',
+  lod: 'seed LOD (eq. 5)',
+  prefilter: 'seed prefilter (Alg. 1)',
+  'lod+prefilter': 'seed LOD + prefilter',
+  analytic: 'Weft analytic (1 sample)',
+};
+fill($('aa'), aaModes, (v) => aaLabels[v as AaMode], material.aaMode);
+fill($('debug'), debugViews, (v) => (v === 'lod' ? 'LOD level / footprint' : 'shaded'), material.debugView);
+// A define change: one shader compile per mode, then cached.
+$<HTMLSelectElement>('aa').addEventListener('change', (e) => (material.aaMode = (e.target as HTMLSelectElement).value as AaMode));
+$<HTMLSelectElement>('debug').addEventListener('change', (e) => (material.debugView = (e.target as HTMLSelectElement).value as DebugView));
 $<HTMLSelectElement>('preset').addEventListener('change', (e) => {
   state.preset = (e.target as HTMLSelectElement).value as PresetName;
   setParam(presets[state.preset]);

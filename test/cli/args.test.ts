@@ -30,6 +30,8 @@ describe('parseRenderArgs', () => {
       outPath: join(dir, 'denim-drape.png'),
       distance: 'far',
       ssaa: 3,
+      aa: 'analytic',
+      debug: 'none',
       fabric: presets.denim,
     });
   });
@@ -50,6 +52,8 @@ describe('parseRenderArgs', () => {
       params: { threadsPerUnitU: 40 },
       paramsPath: join(dir, 'good.json'),
       ssaa: 3,
+      aa: 'analytic',
+      debug: 'none',
       fabric: { ...presets.redTwill, threadsPerUnitU: 40 },
     });
     expect((parse('--width', '8192', '--height', '8192', '--ssaa', '1') as RenderRequest).width).toBe(8192);
@@ -114,6 +118,12 @@ describe('parseRenderArgs', () => {
       error: 'weft render: params file "wrong.json" has 3 problems: threadsPerUnitU: 0 is out of range [1, 20000] (threads / UV unit); warpDiffuse: "blue" is not an sRGB colour like "#1a2b3c"; unknown parameter "sheen"; known: ' +
         Object.keys(parameterSpecs).join(', '),
     });
+  });
+
+  it('rejects an unknown --aa mode or --debug view', () => {
+    expect(parse('--aa', 'taa')).toEqual({ error: 'weft render: unknown aa mode "taa"; choose one of none, lod, prefilter, lod+prefilter, analytic' });
+    expect(parse('--debug', 'uv')).toEqual({ error: 'weft render: unknown debug view "uv"; choose one of none, lod' });
+    expect((parse('--aa', 'lod+prefilter', '--debug', 'lod') as RenderRequest).aa).toBe('lod+prefilter');
   });
 
   it('rejects a bad --ssaa and a supersampled size over the limit', () => {

@@ -58,7 +58,7 @@ describe('bin/weft.mjs', () => {
   it('renders a PNG end to end', async () => {
     const out = join(mkdtempSync(join(tmpdir(), 'weft-bin-')), 'denim.png');
     const r = await weft(['render', '--width', '64', '--height', '48', '--ssaa', '2', '--out', out]);
-    expect(r.stderr).toBe(`starting browser…\nrendering denim on drape (far) at 64x48, 2x2 supersampled…\nwrote ${out}\n`);
+    expect(r.stderr).toBe(`starting browser…\nrendering denim on drape (far, analytic) at 64x48, 2x2 supersampled…\nwrote ${out}\n`);
     expect(r.code).toBe(0);
     expect(existsSync(out)).toBe(true);
     const { readFileSync } = await import('node:fs');
