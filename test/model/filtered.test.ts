@@ -108,6 +108,22 @@ describe("Weft's analytic prefilter (evaluateFabricFiltered)", () => {
   });
 });
 
+describe('far away', () => {
+  it('denim converges to the area-weighted average of its warp and weft colours', () => {
+    // No specular and no crimp, so the two yarn types differ only in colour and coverage.
+    const p = { ...presets.denim, warpSpecular: '#000000', weftSpecular: '#000000', yarnCrimp: 0 };
+    const f = prepareFabric(p);
+    const wi = normalize([0.2, 0.3, 1]);
+    const wo = normalize([-0.3, 0.1, 1]);
+    const far = evaluateFabricFiltered(p, { uv: [0.37, 0.61], wi, wo }, isotropic(1000, p));
+    const white = evaluateFabricFiltered({ ...p, warpDiffuse: '#ffffff', weftDiffuse: '#ffffff' }, { uv: [0.37, 0.61], wi, wo }, isotropic(1000, p));
+    for (let c = 0; c < 3; c++) {
+      const average = 0.75 * f.warpDiffuse[c] + 0.25 * f.weftDiffuse[c]; // denim is 3/1: 75 % warp
+      expect(far[c] / white[c]).toBeCloseTo(average, 3);
+    }
+  });
+});
+
 describe("the seed's LOD (eq. 5)", () => {
   it('is the unfiltered model when a cell spans 8 pixels or more, and the flat weave at 4 or fewer', () => {
     const p = presets.redTwill;
