@@ -12,7 +12,7 @@ import { D_AshikhminShirley, Fd_AshikhminShirley } from './brdf.ts';
 import { prepareFabric, shadeYarn, shadeYarnD, yarnColors, yarnFrame, yarnNormal, type FabricQuery, type PreparedFabric } from './fabric.ts';
 import type { FabricParams } from './params.ts';
 import { weaveLookup, type WeaveTable } from './weave.ts';
-import { crimpSlope, fract, hashU32, perturbedNormal } from './yarn.ts';
+import { crimpSlope, fract, hashU32, perturbedNormal, yarnBrightness } from './yarn.ts';
 import { dot, normalize, type Vec3 } from './vec3.ts';
 
 export interface Footprint {
@@ -250,6 +250,30 @@ export function fabricStatistics(params: FabricParams): FabricStatistics {
 export const CELL_LEVEL_START = 0.25;
 export const CELL_LEVEL_END = 1.0;
 
+/**
+ * Kang's per-yarn noise, box-averaged: the brightness of the yarns of one type under the
+ * footprint [lo, hi) (yarn i covers [i, i + 1) in cells), weighted by overlap, over up to
+ * NOISE_BOX_MAX_YARNS yarns; wider boxes fade to the expectation 1 - noise / 2 (smoothly, from half
+ * that many yarns on), which is what many yarns average to.
+ */
+export const NOISE_BOX_MAX_YARNS = 4;
+
+export function boxYarnBrightness(noiseAmount: number, lo: number, hi: number, warpUp: boolean): number {
+  const width = hi - lo;
+  const mean = 1 - 0.5 * noiseAmount;
+  if (width >= NOISE_BOX_MAX_YARNS) return mean;
+  const i0 = Math.floor(lo);
+  let sum = 0;
+  for (let k = 0; k <= NOISE_BOX_MAX_YARNS; k++) {
+    const i = i0 + k;
+    const overlap = Math.min(hi, i + 1) - Math.max(lo, i);
+    if (overlap > 0) sum += overlap * yarnBrightness(noiseAmount, i, warpUp);
+  }
+  const exact = width > 1e-6 ? sum / width : yarnBrightness(noiseAmount, i0, warpUp);
+  const w = smoothstep(0.5 * NOISE_BOX_MAX_YARNS, NOISE_BOX_MAX_YARNS, width);
+  return exact + (mean - exact) * w;
+}
+
 /** Floor of the mean occlusion (a z of 0.1: 84 degrees, as MAX_PERTURBATION_SLOPE). */
 const MIN_OCCLUSION = 0.1;
 
@@ -331,7 +355,9 @@ export function filteredPixel(params: FabricParams, uv: readonly [number, number
   const warpCoverage = warpCoverageInBox(st.sat, f.table.width, f.table.height, U - 0.5 * bu, V - 0.5 * bv, U + 0.5 * bu, V + 0.5 * bv);
   const yarnVarAcross = (p.yarnCurvature * p.yarnCurvature) / 3;
   const fibreVar = (p.fibreCurvature * p.fibreCurvature) / 3;
-  const meanBrightness = 1 - 0.5 * p.noiseAmount; // the expectation of yarnBrightness over yarns
+  // The yarns under the footprint: warp ends along u, weft picks along v.
+  const warpBrightness = boxYarnBrightness(p.noiseAmount, uv[0] * tpu[0] - 0.5 * bu, uv[0] * tpu[0] + 0.5 * bu, true);
+  const weftBrightness = boxYarnBrightness(p.noiseAmount, uv[1] * tpu[1] - 0.5 * bv, uv[1] * tpu[1] + 0.5 * bv, false);
   const cellNu: [number, number] = [0, 0];
   const cellNv: [number, number] = [0, 0];
   const cellOcclusion: [number, number] = [0, 0];
@@ -343,7 +369,7 @@ export function filteredPixel(params: FabricParams, uv: readonly [number, number
     cellNv[t] = widenExponent(p.exponentAcross, yarnVarAcross);
     cellOcclusion[t] = meanOcclusion(1, varT + yarnVarAcross);
   }
-  const scale = (c: Vec3): Vec3 => [c[0] * meanBrightness, c[1] * meanBrightness, c[2] * meanBrightness];
+  const scale = (c: Vec3, k: number): Vec3 => [c[0] * k, c[1] * k, c[2] * k];
   return {
     beta,
     warpUp: s.warpUp,
@@ -362,8 +388,8 @@ export function filteredPixel(params: FabricParams, uv: readonly [number, number
     cellNu,
     cellNv,
     cellOcclusion,
-    cellKd: [scale(f.warpDiffuse), scale(f.weftDiffuse)],
-    cellKs: [scale(f.warpSpecular), scale(f.weftSpecular)],
+    cellKd: [scale(f.warpDiffuse, warpBrightness), scale(f.weftDiffuse, weftBrightness)],
+    cellKs: [scale(f.warpSpecular, warpBrightness), scale(f.weftSpecular, weftBrightness)],
   };
 }
 

@@ -5,6 +5,7 @@ import {
   CELL_LEVEL_END,
   CELL_LEVEL_START,
   LOD_TEXELS_PER_CELL,
+  NOISE_BOX_MAX_YARNS,
   PREFILTER_MAX_SAMPLES,
   PREFILTER_MIN_SAMPLES,
   PREFILTER_THRESHOLD_METRES,
@@ -20,6 +21,7 @@ export const filteredGlsl = /* glsl */ `
 #define CELL_LEVEL_START ${f(CELL_LEVEL_START)}
 #define CELL_LEVEL_END ${f(CELL_LEVEL_END)}
 #define MIN_OCCLUSION 0.1
+#define NOISE_BOX_MAX_YARNS ${NOISE_BOX_MAX_YARNS}
 
 // ---- the seed's LOD (section 4.1, eq. 5)
 
@@ -144,6 +146,22 @@ float warpCoverageInBox(highp usampler2D sat, float W, float H, float u0, float 
   return clamp(c, 0.0, 1.0);
 }
 
+float boxYarnBrightness(float noiseAmount, float lo, float hi, bool warpUp) {
+  float width = hi - lo;
+  float mean = 1.0 - 0.5 * noiseAmount;
+  if (width >= float(NOISE_BOX_MAX_YARNS)) return mean;
+  float i0 = floor(lo);
+  float sum = 0.0;
+  for (int k = 0; k <= NOISE_BOX_MAX_YARNS; k++) {
+    float i = i0 + float(k);
+    float overlap = min(hi, i + 1.0) - max(lo, i);
+    if (overlap > 0.0) sum += overlap * yarnBrightness(noiseAmount, int(i), warpUp);
+  }
+  float exact = width > 1e-6 ? sum / width : yarnBrightness(noiseAmount, int(i0), warpUp);
+  float w = smoothstep(0.5 * float(NOISE_BOX_MAX_YARNS), float(NOISE_BOX_MAX_YARNS), width);
+  return exact + (mean - exact) * w;
+}
+
 float widenExponent(float e, float variance) {
   return 1.0 / (1.0 / e + variance);
 }
@@ -216,16 +234,17 @@ FilteredPixel filteredPixel(FabricParams p, highp usampler2D weave, highp usampl
   o.warpCoverage = warpCoverageInBox(sat, float(size.x), float(size.y), U - 0.5 * bu, V - 0.5 * bv, U + 0.5 * bu, V + 0.5 * bv);
   float yarnVarAcross = p.yarnCurvature * p.yarnCurvature / 3.0;
   float fibreVar = p.fibreCurvature * p.fibreCurvature / 3.0;
-  float meanBrightness = 1.0 - 0.5 * p.noiseAmount;
+  float warpBrightness = boxYarnBrightness(p.noiseAmount, U - 0.5 * bu, U + 0.5 * bu, true);
+  float weftBrightness = boxYarnBrightness(p.noiseAmount, V - 0.5 * bv, V + 0.5 * bv, false);
   o.cellVarAlong = vec2(fibreVar) + p.crimpVariance;
   o.cellVarAcross = yarnVarAcross;
   o.cellNu = vec2(widenExponent(p.exponentAlong, o.cellVarAlong.x), widenExponent(p.exponentAlong, o.cellVarAlong.y));
   o.cellNv = vec2(widenExponent(p.exponentAcross, yarnVarAcross));
   o.cellOcclusion = vec2(meanOcclusion(1.0, o.cellVarAlong.x + yarnVarAcross), meanOcclusion(1.0, o.cellVarAlong.y + yarnVarAcross));
-  o.cellKd[0] = p.warpDiffuse * meanBrightness;
-  o.cellKd[1] = p.weftDiffuse * meanBrightness;
-  o.cellKs[0] = p.warpSpecular * meanBrightness;
-  o.cellKs[1] = p.weftSpecular * meanBrightness;
+  o.cellKd[0] = p.warpDiffuse * warpBrightness;
+  o.cellKd[1] = p.weftDiffuse * weftBrightness;
+  o.cellKs[0] = p.warpSpecular * warpBrightness;
+  o.cellKs[1] = p.weftSpecular * weftBrightness;
   return o;
 }
 
