@@ -249,24 +249,25 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
     return this._aaMode;
   }
   set aaMode(mode: AaMode) {
-    const index = aaModes.indexOf(mode);
-    if (index < 0) throw new RangeError(`WovenFabricMaterial: unknown aaMode "${mode}"; choose one of ${aaModes.join(', ')}`);
-    if (mode === this._aaMode && this.defines!.WEFT_AA_MODE !== undefined) return;
-    this._aaMode = mode;
-    this.defines!.WEFT_AA_MODE = index;
-    this.needsUpdate = true;
+    this._aaMode = this.setIndexDefine('WEFT_AA_MODE', 'aaMode', aaModes, mode);
   }
 
   get debugView(): DebugView {
     return this._debugView;
   }
   set debugView(view: DebugView) {
-    const index = debugViews.indexOf(view);
-    if (index < 0) throw new RangeError(`WovenFabricMaterial: unknown debugView "${view}"; choose one of ${debugViews.join(', ')}`);
-    if (view === this._debugView && this.defines!.WEFT_DEBUG_VIEW !== undefined) return;
-    this._debugView = view;
-    this.defines!.WEFT_DEBUG_VIEW = index;
-    this.needsUpdate = true;
+    this._debugView = this.setIndexDefine('WEFT_DEBUG_VIEW', 'debugView', debugViews, view);
+  }
+
+  /** Set a define to the index of `value` in `choices`; only a real change rebuilds the program. */
+  private setIndexDefine<T extends string>(define: string, what: string, choices: readonly T[], value: T): T {
+    const index = choices.indexOf(value);
+    if (index < 0) throw new RangeError(`WovenFabricMaterial: unknown ${what} "${value}"; choose one of ${choices.join(', ')}`);
+    if (this.defines![define] !== index) {
+      this.defines![define] = index;
+      this.needsUpdate = true;
+    }
+    return value;
   }
 
   /** The current fabric parameters (a validated, frozen-by-convention object). */

@@ -60,10 +60,13 @@ export function writeFabricUniforms(u: FabricUniformStruct, p: FabricParams): vo
   u.crimpVariance.fromArray(fabricStatistics(p).crimpVariance);
 }
 
-/** The weave table as an RGBA16UI texture, one texel a cell, sampled with texelFetch. */
-export function createWeaveTexture(table: WeaveTable): THREE.DataTexture {
-  const tex = new THREE.DataTexture(table.texels, table.width, table.height, THREE.RGBAIntegerFormat, THREE.UnsignedShortType);
-  tex.internalFormat = 'RGBA16UI';
+/** An integer texture read with texelFetch only: nearest, no mipmaps, rows as given. */
+function integerTexture(
+  data: Uint16Array | Uint32Array, width: number, height: number,
+  format: THREE.PixelFormat, type: THREE.TextureDataType, internalFormat: THREE.PixelFormatGPU,
+): THREE.DataTexture {
+  const tex = new THREE.DataTexture(data, width, height, format, type);
+  tex.internalFormat = internalFormat;
   tex.minFilter = THREE.NearestFilter;
   tex.magFilter = THREE.NearestFilter;
   tex.generateMipmaps = false;
@@ -71,6 +74,11 @@ export function createWeaveTexture(table: WeaveTable): THREE.DataTexture {
   tex.unpackAlignment = 1;
   tex.needsUpdate = true;
   return tex;
+}
+
+/** The weave table as an RGBA16UI texture, one texel a cell, sampled with texelFetch. */
+export function createWeaveTexture(table: WeaveTable): THREE.DataTexture {
+  return integerTexture(table.texels, table.width, table.height, THREE.RGBAIntegerFormat, THREE.UnsignedShortType, 'RGBA16UI');
 }
 
 /** Upload a pattern: reuse the texture's storage when the size is unchanged, else make a new one. */
@@ -98,13 +106,5 @@ export function iblRoughness(p: FabricParams): number {
 /** The pattern's summed-area table (src/model/filtered.ts buildWeaveSat) as an R32UI texture. */
 export function createWeaveSatTexture(p: FabricParams): THREE.DataTexture {
   const { width, height } = patternSize(p.pattern);
-  const tex = new THREE.DataTexture(fabricStatistics(p).sat, width + 1, height + 1, THREE.RedIntegerFormat, THREE.UnsignedIntType);
-  tex.internalFormat = 'R32UI';
-  tex.minFilter = THREE.NearestFilter;
-  tex.magFilter = THREE.NearestFilter;
-  tex.generateMipmaps = false;
-  tex.flipY = false;
-  tex.unpackAlignment = 1;
-  tex.needsUpdate = true;
-  return tex;
+  return integerTexture(fabricStatistics(p).sat, width + 1, height + 1, THREE.RedIntegerFormat, THREE.UnsignedIntType, 'R32UI');
 }

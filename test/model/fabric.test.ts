@@ -1,19 +1,11 @@
 import { describe, expect, it } from 'vitest';
+import { rng } from '../helpers/rng.ts';
 import { evaluateFabric, fabricBrdf, prepareFabric, yarnNormal } from '../../src/model/fabric.ts';
 import { defaultParams, numberParamKeys, parameterSpecs, type FabricParams, type NumberSpec } from '../../src/model/params.ts';
 import { presetNames, presets } from '../../src/model/presets.ts';
 import { weaveLookup } from '../../src/model/weave.ts';
 import { dot, normalize, type Vec3 } from '../../src/model/vec3.ts';
 
-/** Deterministic PRNG (mulberry32) so failures reproduce. */
-function rng(seed: number) {
-  return () => {
-    seed = (seed + 0x6d2b79f5) | 0;
-    let t = Math.imul(seed ^ (seed >>> 15), 1 | seed);
-    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 function randomDirection(r: () => number): Vec3 {
   const k = r();

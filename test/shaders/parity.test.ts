@@ -1,6 +1,7 @@
 // GPU parity: the GLSL twin (src/shaders) against the float64 reference (src/model), drawn into
 // a float render target in headless Chromium, for every preset.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { rng } from '../helpers/rng.ts';
 import { startHarness, type Harness } from '../../src/cli/harness.ts';
 import {
   evaluateFabric, evaluateFabricFiltered, evaluateFabricLod, evaluateFabricPrefilter,
@@ -29,14 +30,6 @@ function float32CellUv(p: FabricParams, uv: [number, number]): [number, number] 
   return [Math.fround(uv[0] * p.threadsPerUnitU) / p.threadsPerUnitU, Math.fround(uv[1] * p.threadsPerUnitV) / p.threadsPerUnitV];
 }
 
-function rng(seed: number) {
-  return () => {
-    seed = (seed + 0x6d2b79f5) | 0;
-    let t = Math.imul(seed ^ (seed >>> 15), 1 | seed);
-    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 const dir = (thetaDeg: number, phiDeg: number): [number, number, number] => {
   const t = (thetaDeg * Math.PI) / 180;
