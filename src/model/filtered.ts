@@ -244,10 +244,11 @@ export function fabricStatistics(params: FabricParams): FabricStatistics {
 
 /**
  * The cell-statistics level takes over between these footprint sizes (the larger side of the
- * footprint's bounding box, in cells): below 0.25 cells (4 px a cell) the pixel sees one yarn,
- * from 1 cell on it sees warp and weft in proportion.
+ * footprint's bounding box, in cells). Up to one cell a side the yarn level integrates the box
+ * exactly over the (at most 2 x 2) cells it covers; beyond, the cells' statistics do. The blend
+ * starts at half a cell so that the change of method is gradual.
  */
-export const CELL_LEVEL_START = 0.25;
+export const CELL_LEVEL_START = 0.5;
 export const CELL_LEVEL_END = 1.0;
 
 /**
@@ -287,11 +288,10 @@ function smoothstep(a: number, b: number, x: number): number {
   return t * t * (3 - 2 * t);
 }
 
-/** What one pixel of the analytic mode needs, computed once per pixel (independent of lights). */
-export interface FilteredPixel {
-  /** Weight of the cell-statistics level (0: the yarn under the pixel centre only). */
-  beta: number;
-  // Yarn level: the yarn under the centre with its detail box-filtered.
+/** One yarn seen by part of the footprint, its detail box-filtered over that part. */
+export interface FilteredYarn {
+  /** Share of the footprint on this yarn's cell. */
+  weight: number;
   warpUp: boolean;
   /** Mean slopes of the yarn's normal in the cloth frame (x, y) and their variances along and across the yarn. */
   slope: [number, number];
@@ -303,6 +303,14 @@ export interface FilteredPixel {
   kd: Vec3;
   ks: Vec3;
   occlusion: number;
+}
+
+/** What one pixel of the analytic mode needs, computed once per pixel (independent of lights). */
+export interface FilteredPixel {
+  /** Weight of the cell-statistics level (0: the yarn level only). */
+  beta: number;
+  /** Yarn level: the (up to 2 x 2) cells under the footprint, weighted by their exact overlap. */
+  yarns: FilteredYarn[];
   // Cell level: warp and weft in proportion, lobes widened by their yarns' full variance.
   warpCoverage: number;
   cellVarAlong: [number, number];
@@ -314,24 +322,19 @@ export interface FilteredPixel {
   cellKs: [Vec3, Vec3];
 }
 
-export function filteredPixel(params: FabricParams, uv: readonly [number, number], fp: Footprint): FilteredPixel {
-  const f = prepareFabric(params);
-  const p = params;
-  const st = fabricStatistics(params);
-  const tpu = f.threadsPerUnit;
-  // Bounding box of the pixel's footprint, in cells.
-  const bu = (Math.abs(fp.dUVdx[0]) + Math.abs(fp.dUVdy[0])) * tpu[0];
-  const bv = (Math.abs(fp.dUVdx[1]) + Math.abs(fp.dUVdy[1])) * tpu[1];
-  const beta = smoothstep(CELL_LEVEL_START, CELL_LEVEL_END, Math.max(bu, bv));
-
-  // Yarn level.
-  const s = weaveLookup(f.table, tpu, uv);
+/**
+ * The yarn of the cell at uv, its detail box-filtered over a box of bu x bv cells centred at uv
+ * and lying within the cell.
+ */
+export function filteredYarn(f: PreparedFabric, uv: readonly [number, number], bu: number, bv: number, weight: number): FilteredYarn {
+  const p = f.params;
+  const s = weaveLookup(f.table, f.threadsPerUnit, uv);
   const bA = s.warpUp ? bv : bu; // along the yarn
   const bX = s.warpUp ? bu : bv; // across it
   const phase = p.fibresPerYarn * (s.alongCoord - p.fibreSlope * s.sigmaAcross);
   const [sawMean, sawVar] = boxSawtooth(phase, p.fibresPerYarn * (bA + 2 * Math.abs(p.fibreSlope) * bX));
-  // sigma_across is linear across the yarn: its box average and variance over the part of the box
-  // that lies on this yarn.
+  // sigma_across is linear across the yarn: its box average and variance over the box (clipped to
+  // the yarn, for boxes that reach past it).
   const x = 0.5 * (s.sigmaAcross + 1);
   const lo = Math.max(0, x - 0.5 * bX);
   const hi = Math.min(1, x + 0.5 * bX);
@@ -346,18 +349,68 @@ export function filteredPixel(params: FabricParams, uv: readonly [number, number
   const alongVar = p.fibreCurvature * p.fibreCurvature * sawVar + crimpVar;
   const acrossMean = p.yarnCurvature * sigmaMean;
   const acrossVar = p.yarnCurvature * p.yarnCurvature * sigmaVar;
-  const N = s.warpUp ? perturbedNormal(acrossMean, alongMean) : perturbedNormal(alongMean, acrossMean);
+  const slope: [number, number] = s.warpUp ? [acrossMean, alongMean] : [alongMean, acrossMean];
+  const N = perturbedNormal(slope[0], slope[1]);
   const { kd, ks } = yarnColors(f, s);
+  return {
+    weight,
+    warpUp: s.warpUp,
+    slope,
+    varAlong: alongVar,
+    varAcross: acrossVar,
+    N,
+    nu: widenExponent(p.exponentAlong, alongVar),
+    nv: widenExponent(p.exponentAcross, acrossVar),
+    kd,
+    ks,
+    occlusion: meanOcclusion(N[2], alongVar + acrossVar),
+  };
+}
 
-  // Cell level.
+export function filteredPixel(params: FabricParams, uv: readonly [number, number], fp: Footprint): FilteredPixel {
+  const f = prepareFabric(params);
+  const p = params;
+  const st = fabricStatistics(params);
+  const tpu = f.threadsPerUnit;
+  // Bounding box of the pixel's footprint, in cells.
+  const bu = (Math.abs(fp.dUVdx[0]) + Math.abs(fp.dUVdy[0])) * tpu[0];
+  const bv = (Math.abs(fp.dUVdx[1]) + Math.abs(fp.dUVdy[1])) * tpu[1];
+  const beta = smoothstep(CELL_LEVEL_START, CELL_LEVEL_END, Math.max(bu, bv));
   const U = uv[0] * tpu[0];
   const V = uv[1] * tpu[1];
+
+  // Yarn level: a box of at most one cell a side overlaps at most 2 x 2 cells; each is shaded
+  // with its detail filtered over its part of the box, weighted by that part's area (exact).
+  const yarns: FilteredYarn[] = [];
+  if (beta < 1) {
+    const U0 = U - 0.5 * bu;
+    const V0 = V - 0.5 * bv;
+    const i0 = Math.floor(U0);
+    const j0 = Math.floor(V0);
+    for (let dj = 0; dj < 2; dj++) {
+      for (let di = 0; di < 2; di++) {
+        const ulo = Math.max(U0, i0 + di);
+        const uhi = Math.min(U0 + bu, i0 + di + 1);
+        const vlo = Math.max(V0, j0 + dj);
+        const vhi = Math.min(V0 + bv, j0 + dj + 1);
+        const ou = uhi - ulo;
+        const ov = vhi - vlo;
+        if (ou <= 0 || ov <= 0) continue;
+        // A footprint of zero size sits in one cell with weight one.
+        const weight = bu > 0 && bv > 0 ? (ou * ov) / (bu * bv) : 1;
+        yarns.push(filteredYarn(f, [(0.5 * (ulo + uhi)) / tpu[0], (0.5 * (vlo + vhi)) / tpu[1]], ou, ov, weight));
+      }
+    }
+    if (yarns.length === 0) yarns.push(filteredYarn(f, uv, 0, 0, 1));
+  }
+
+  // Cell level.
   const warpCoverage = warpCoverageInBox(st.sat, f.table.width, f.table.height, U - 0.5 * bu, V - 0.5 * bv, U + 0.5 * bu, V + 0.5 * bv);
   const yarnVarAcross = (p.yarnCurvature * p.yarnCurvature) / 3;
   const fibreVar = (p.fibreCurvature * p.fibreCurvature) / 3;
   // The yarns under the footprint: warp ends along u, weft picks along v.
-  const warpBrightness = boxYarnBrightness(p.noiseAmount, uv[0] * tpu[0] - 0.5 * bu, uv[0] * tpu[0] + 0.5 * bu, true);
-  const weftBrightness = boxYarnBrightness(p.noiseAmount, uv[1] * tpu[1] - 0.5 * bv, uv[1] * tpu[1] + 0.5 * bv, false);
+  const warpBrightness = boxYarnBrightness(p.noiseAmount, U - 0.5 * bu, U + 0.5 * bu, true);
+  const weftBrightness = boxYarnBrightness(p.noiseAmount, V - 0.5 * bv, V + 0.5 * bv, false);
   const cellNu: [number, number] = [0, 0];
   const cellNv: [number, number] = [0, 0];
   const cellOcclusion: [number, number] = [0, 0];
@@ -372,16 +425,7 @@ export function filteredPixel(params: FabricParams, uv: readonly [number, number
   const scale = (c: Vec3, k: number): Vec3 => [c[0] * k, c[1] * k, c[2] * k];
   return {
     beta,
-    warpUp: s.warpUp,
-    slope: s.warpUp ? [acrossMean, alongMean] : [alongMean, acrossMean],
-    varAlong: alongVar,
-    varAcross: acrossVar,
-    N,
-    nu: widenExponent(p.exponentAlong, alongVar),
-    nv: widenExponent(p.exponentAcross, acrossVar),
-    kd,
-    ks,
-    occlusion: meanOcclusion(N[2], alongVar + acrossVar),
+    yarns,
     warpCoverage,
     cellVarAlong,
     cellVarAcross: yarnVarAcross,
@@ -439,9 +483,9 @@ export function shadeYarnFiltered(
 /** Radiance factor (cosine included) of a filtered pixel for one light. */
 export function shadeFilteredPixel(fp: FilteredPixel, F0: number, wi: readonly number[], wo: readonly number[]): Vec3 {
   const out: Vec3 = [0, 0, 0];
-  if (fp.beta < 1) {
-    const r = shadeYarnFiltered(fp.warpUp, fp.slope, fp.varAlong, fp.varAcross, wi, wo, fp.nu, fp.nv, F0, fp.kd, fp.ks, fp.occlusion);
-    const c = 1 - fp.beta;
+  for (const y of fp.yarns) {
+    const r = shadeYarnFiltered(y.warpUp, y.slope, y.varAlong, y.varAcross, wi, wo, y.nu, y.nv, F0, y.kd, y.ks, y.occlusion);
+    const c = (1 - fp.beta) * y.weight;
     out[0] += r[0] * c; out[1] += r[1] * c; out[2] += r[2] * c;
   }
   if (fp.beta > 0) {

@@ -170,8 +170,8 @@ float meanOcclusion(float zMean, float variance) {
   return sqrt(max(zMean * zMean - variance, MIN_OCCLUSION * MIN_OCCLUSION));
 }
 
-struct FilteredPixel {
-  float beta;
+struct FilteredYarn {
+  float weight;
   bool warpUp;
   vec2 slope;
   float varAlong;
@@ -182,6 +182,12 @@ struct FilteredPixel {
   vec3 kd;
   vec3 ks;
   float occlusion;
+};
+
+struct FilteredPixel {
+  float beta;
+  FilteredYarn yarns[4];
+  int yarnCount;
   float warpCoverage;
   vec2 cellVarAlong;
   float cellVarAcross;
@@ -192,14 +198,9 @@ struct FilteredPixel {
   vec3 cellKs[2];
 };
 
-FilteredPixel filteredPixel(FabricParams p, highp usampler2D weave, highp usampler2D sat, vec2 uv, vec2 dUVdx, vec2 dUVdy) {
-  FilteredPixel o;
-  vec2 tpu = p.threadsPerUnit;
-  float bu = (abs(dUVdx.x) + abs(dUVdy.x)) * tpu.x;
-  float bv = (abs(dUVdx.y) + abs(dUVdy.y)) * tpu.y;
-  o.beta = smoothstep(CELL_LEVEL_START, CELL_LEVEL_END, max(bu, bv));
-
-  WeaveSample s = weaveLookup(weave, tpu, uv);
+FilteredYarn filteredYarn(FabricParams p, highp usampler2D weave, vec2 uv, float bu, float bv, float weight) {
+  FilteredYarn o;
+  WeaveSample s = weaveLookup(weave, p.threadsPerUnit, uv);
   float bA = s.warpUp ? bv : bu;
   float bX = s.warpUp ? bu : bv;
   float phase = p.fibresPerYarn * (s.alongCoord - p.fibreSlope * s.sigmaAcross);
@@ -218,6 +219,7 @@ FilteredPixel filteredPixel(FabricParams p, highp usampler2D weave, highp usampl
   float alongVar = p.fibreCurvature * p.fibreCurvature * saw.y + crimpVar;
   float acrossMean = p.yarnCurvature * sigmaMean;
   float acrossVar = p.yarnCurvature * p.yarnCurvature * sigmaVar;
+  o.weight = weight;
   o.warpUp = s.warpUp;
   o.slope = s.warpUp ? vec2(acrossMean, alongMean) : vec2(alongMean, acrossMean);
   o.varAlong = alongVar;
@@ -227,10 +229,45 @@ FilteredPixel filteredPixel(FabricParams p, highp usampler2D weave, highp usampl
   o.nv = widenExponent(p.exponentAcross, acrossVar);
   yarnColors(p, s, o.kd, o.ks);
   o.occlusion = meanOcclusion(o.N.z, alongVar + acrossVar);
+  return o;
+}
 
-  ivec2 size = textureSize(weave, 0);
+FilteredPixel filteredPixel(FabricParams p, highp usampler2D weave, highp usampler2D sat, vec2 uv, vec2 dUVdx, vec2 dUVdy) {
+  FilteredPixel o;
+  vec2 tpu = p.threadsPerUnit;
+  float bu = (abs(dUVdx.x) + abs(dUVdy.x)) * tpu.x;
+  float bv = (abs(dUVdx.y) + abs(dUVdy.y)) * tpu.y;
+  o.beta = smoothstep(CELL_LEVEL_START, CELL_LEVEL_END, max(bu, bv));
   float U = uv.x * tpu.x;
   float V = uv.y * tpu.y;
+
+  o.yarnCount = 0;
+  if (o.beta < 1.0) {
+    float U0 = U - 0.5 * bu;
+    float V0 = V - 0.5 * bv;
+    float i0 = floor(U0);
+    float j0 = floor(V0);
+    for (int k = 0; k < 4; k++) {
+      float di = float(k & 1);
+      float dj = float(k >> 1);
+      float ulo = max(U0, i0 + di);
+      float uhi = min(U0 + bu, i0 + di + 1.0);
+      float vlo = max(V0, j0 + dj);
+      float vhi = min(V0 + bv, j0 + dj + 1.0);
+      float ou = uhi - ulo;
+      float ov = vhi - vlo;
+      if (ou <= 0.0 || ov <= 0.0) continue;
+      float weight = bu > 0.0 && bv > 0.0 ? (ou * ov) / (bu * bv) : 1.0;
+      o.yarns[o.yarnCount] = filteredYarn(p, weave, vec2(0.5 * (ulo + uhi), 0.5 * (vlo + vhi)) / tpu, ou, ov, weight);
+      o.yarnCount++;
+    }
+    if (o.yarnCount == 0) {
+      o.yarns[0] = filteredYarn(p, weave, uv, 0.0, 0.0, 1.0);
+      o.yarnCount = 1;
+    }
+  }
+
+  ivec2 size = textureSize(weave, 0);
   o.warpCoverage = warpCoverageInBox(sat, float(size.x), float(size.y), U - 0.5 * bu, V - 0.5 * bv, U + 0.5 * bu, V + 0.5 * bv);
   float yarnVarAcross = p.yarnCurvature * p.yarnCurvature / 3.0;
   float fibreVar = p.fibreCurvature * p.fibreCurvature / 3.0;
@@ -272,8 +309,10 @@ vec3 shadeYarnFiltered(bool warpUp, vec2 slope, float varAlong, float varAcross,
 
 vec3 shadeFilteredPixel(FilteredPixel fp, float F0, vec3 wi, vec3 wo) {
   vec3 o = vec3(0.0);
-  if (fp.beta < 1.0) {
-    o += (1.0 - fp.beta) * shadeYarnFiltered(fp.warpUp, fp.slope, fp.varAlong, fp.varAcross, wi, wo, fp.nu, fp.nv, F0, fp.kd, fp.ks, fp.occlusion);
+  for (int k = 0; k < 4; k++) {
+    if (k >= fp.yarnCount) break;
+    FilteredYarn y = fp.yarns[k];
+    o += (1.0 - fp.beta) * y.weight * shadeYarnFiltered(y.warpUp, y.slope, y.varAlong, y.varAcross, wi, wo, y.nu, y.nv, F0, y.kd, y.ks, y.occlusion);
   }
   if (fp.beta > 0.0) {
     if (fp.warpCoverage > 0.0) {

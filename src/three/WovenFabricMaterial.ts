@@ -143,10 +143,23 @@ fabricDuvDy = dFdy(vUv);
   fabricPixel = filteredPixel(fabric, fabricWeave, fabricWeaveSat, vUv, fabricDuvDx, fabricDuvDy);
   float b = fabricPixel.beta;
   float a = fabricPixel.warpCoverage;
-  iblN = normalize(mix(fabricPixel.N, vec3(0.0, 0.0, 1.0), b));
-  kd = mix(fabricPixel.kd, a * fabricPixel.cellKd[0] + (1.0 - a) * fabricPixel.cellKd[1], b);
-  ks = mix(fabricPixel.ks, a * fabricPixel.cellKs[0] + (1.0 - a) * fabricPixel.cellKs[1], b);
-  iblOcclusion = mix(fabricPixel.occlusion, a * fabricPixel.cellOcclusion.x + (1.0 - a) * fabricPixel.cellOcclusion.y, b);
+  // The yarn level's weighted means, blended with the cell level's.
+  vec3 yN = vec3(0.0);
+  vec3 ykd = vec3(0.0);
+  vec3 yks = vec3(0.0);
+  float yOcc = 0.0;
+  for (int k = 0; k < 4; k++) {
+    if (k >= fabricPixel.yarnCount) break;
+    FilteredYarn y = fabricPixel.yarns[k];
+    yN += y.weight * y.N;
+    ykd += y.weight * y.kd;
+    yks += y.weight * y.ks;
+    yOcc += y.weight * y.occlusion;
+  }
+  iblN = normalize(mix(yN, vec3(0.0, 0.0, 1.0), b));
+  kd = mix(ykd, a * fabricPixel.cellKd[0] + (1.0 - a) * fabricPixel.cellKd[1], b);
+  ks = mix(yks, a * fabricPixel.cellKs[0] + (1.0 - a) * fabricPixel.cellKs[1], b);
+  iblOcclusion = mix(yOcc, a * fabricPixel.cellOcclusion.x + (1.0 - a) * fabricPixel.cellOcclusion.y, b);
 #endif
 
   // three's IBL and hemisphere light see the (filtered) yarn normal and the yarn's colours.

@@ -64,13 +64,14 @@ describe('exact coverage from the summed-area table', () => {
 });
 
 describe("Weft's analytic prefilter (evaluateFabricFiltered)", () => {
-  it.each(['denim', 'redTwill', 'satin5', 'plain'] as const)('%s: converges to the unfiltered model as the footprint goes to zero', (name) => {
+  it.each(['denim', 'redTwill', 'satin5', 'plain'] as const)('%s: converges to the unfiltered model as the footprint goes to zero (to 1e-7)', (name) => {
     const p = presets[name];
     for (const uv of [[0.0123, 0.0456], [0.3001, 0.7003]] as [number, number][]) {
       for (const [wi, wo] of dirs) {
         const exact = evaluateFabric(p, { uv, wi, wo });
         const tiny = evaluateFabricFiltered(p, { uv, wi, wo }, isotropic(1e-6, p));
-        for (let c = 0; c < 3; c++) expect(tiny[c]).toBeCloseTo(exact[c], 9);
+        // A footprint of a millionth of a cell still averages over that millionth: equal to 1e-7.
+        for (let c = 0; c < 3; c++) expect(Math.abs(tiny[c] - exact[c])).toBeLessThanOrEqual(1e-7 * exact[c] + 1e-12);
         // and moves continuously away from it
         const small = evaluateFabricFiltered(p, { uv, wi, wo }, isotropic(1e-3, p));
         for (let c = 0; c < 3; c++) expect(Math.abs(small[c] - exact[c])).toBeLessThan(0.02 * exact[c] + 1e-4);
@@ -91,7 +92,7 @@ describe("Weft's analytic prefilter (evaluateFabricFiltered)", () => {
   it.each(['denim', 'redTwill', 'satin5', 'plain'] as const)('%s: converges to the box-filtered average as the footprint grows', (name) => {
     const p = presets[name];
     const rows: string[] = [];
-    for (const cells of [4, 16]) {
+    for (const cells of [0.3, 0.7, 4, 16]) {
       for (const uv of [[0.0123, 0.0456], [0.3001, 0.7003]] as [number, number][]) {
         for (const [wi, wo] of dirs) {
           const fp = isotropic(cells, p);
