@@ -38,7 +38,16 @@ export const HARNESS_CACHE_DIR = join(REPO_ROOT, 'node_modules', '.vite-weft-har
  * three entry points (`three/webgpu`, `three/tsl`) and CommonJS packages
  * must be added here, or the page gets a second copy of three / fails.
  */
-export const PAGE_DEPENDENCIES: readonly string[] = ['three'];
+export const PAGE_DEPENDENCIES: readonly string[] = [
+  'three',
+  // The anti-aliasing pipeline of src/cli/page/aa.ts (bundled with three's shared chunk).
+  'three/examples/jsm/postprocessing/EffectComposer.js',
+  'three/examples/jsm/postprocessing/Pass.js',
+  'three/examples/jsm/postprocessing/ShaderPass.js',
+  'three/examples/jsm/postprocessing/OutputPass.js',
+  'three/examples/jsm/postprocessing/FXAAPass.js',
+  'three/examples/jsm/postprocessing/SMAAPass.js',
+];
 
 export interface HarnessOptions {
   /** Page viewport (CSS px, device scale factor 1). Default 1280x720. Render size is independent of it. */
@@ -115,6 +124,17 @@ async function startServer(configFile: string | false, forceOptimizeDeps: boolea
       // errors into the page console.)
       watch: null,
     },
+    plugins: [
+      {
+        // Vite merges this inline config over vite.config.ts and skips null values while
+        // merging, so `watch: null` above is lost whenever a config file is loaded, and every
+        // edit under the root reloads the page mid-run. Set it on the merged config instead.
+        name: 'weft-harness-no-watch',
+        config(config) {
+          (config.server ??= {}).watch = null;
+        },
+      },
+    ],
     optimizeDeps: {
       include: [...PAGE_DEPENDENCIES],
       noDiscovery: true,

@@ -20,6 +20,8 @@ import {
 import { findChromium, MissingChromiumError } from './chromium.ts';
 import { startHarness } from './harness.ts';
 import { decodePng, downsampleSrgb, encodePng } from './image.ts';
+import { defineQualityOptions, isQualityArgsError, QUALITY_PREFIX, validateQualityOptions, type RawQualityOptions } from './bench/args.ts';
+import { runQualityBench, type QualityBenchOptions } from './bench/quality.ts';
 
 export { parseRenderArgs, isArgsError, type RenderRequest, type ParseRenderArgsResult } from './args.ts';
 
@@ -98,7 +100,17 @@ function packageVersion(): string {
   }
 }
 
-function buildProgram(io: CliIo, onRender: (request: RenderRequest) => Promise<void>): Command {
+/** Run `weft bench quality` (the default `bench` runner of main()). */
+export async function runQualityBenchCommand(options: QualityBenchOptions, io: CliIo = processIo): Promise<void> {
+  findChromium(); // a missing Chromium fails here, with install instructions
+  await runQualityBench(options, io);
+}
+
+function buildProgram(
+  io: CliIo,
+  onRender: (request: RenderRequest) => Promise<void>,
+  onQualityBench: (options: QualityBenchOptions) => Promise<void>,
+): Command {
   const program = new Command('weft')
     .description('Weft: procedural woven fabric for three.js')
     .version(packageVersion(), '-V, --version')
@@ -120,7 +132,26 @@ function buildProgram(io: CliIo, onRender: (request: RenderRequest) => Promise<v
     if (isArgsError(request)) throw new CliError(request.error, EXIT_USAGE);
     await onRender(request);
   });
+
+  const bench = program.command('bench').description('benchmarks (shared/MEASURE.md)');
+  const quality = bench
+    .command('quality')
+    .description('image quality of every anti-aliasing mode against a 256-sample reference: JSON, Markdown, image grids, a plot')
+    .allowExcessArguments(false);
+  defineQualityOptions(quality);
+  quality.action(async (_opts: unknown, cmd: Command) => {
+    const options = validateQualityOptions(cmd.opts<RawQualityOptions>());
+    if (isQualityArgsError(options)) throw new CliError(options.error, EXIT_USAGE);
+    await onQualityBench(options);
+  });
   return program;
+}
+
+/** "weft render: ", "weft bench quality: " or "weft: ", for one-line errors. */
+function commandPrefix(argv: readonly string[]): string {
+  if (argv[0] === 'render') return 'weft render: ';
+  if (argv[0] === 'bench' && argv[1] === 'quality') return QUALITY_PREFIX;
+  return 'weft: ';
 }
 
 /** Run the `weft` command line on `argv` (without node and script); resolves to the exit code. */
@@ -128,8 +159,13 @@ export async function main(
   argv: readonly string[],
   io: CliIo = processIo,
   render: (request: RenderRequest, io: CliIo) => Promise<void> = runRender,
+  qualityBench: (options: QualityBenchOptions, io: CliIo) => Promise<void> = runQualityBenchCommand,
 ): Promise<number> {
-  const program = buildProgram(io, (request) => render(request, io));
+  const program = buildProgram(
+    io,
+    (request) => render(request, io),
+    (options) => qualityBench(options, io),
+  );
   try {
     await program.parseAsync([...argv], { from: 'user' });
     return EXIT_OK;
@@ -137,8 +173,9 @@ export async function main(
     if (e instanceof CommanderError) {
       if (e.code === 'commander.helpDisplayed' || e.code === 'commander.version') return EXIT_OK;
       if (e.code === 'commander.help') return EXIT_USAGE; // `weft` with no command: help went to stderr
-      const prefix = argv[0] === 'render' ? 'weft render: ' : 'weft: ';
-      io.stderr(`${commanderErrorLine(e, prefix)} (see weft ${argv[0] === 'render' ? 'render ' : ''}--help)\n`);
+      const prefix = commandPrefix(argv);
+      const helpFor = prefix.replace(/^weft /, '').replace(/: $/, '');
+      io.stderr(`${commanderErrorLine(e, prefix)} (see weft ${prefix === 'weft: ' ? '' : `${helpFor} `}--help)\n`);
       return EXIT_USAGE;
     }
     if (e instanceof CliError) {
@@ -146,7 +183,7 @@ export async function main(
       return e.exitCode;
     }
     if (e instanceof MissingChromiumError) {
-      io.stderr(`${argv[0] === 'render' ? 'weft render' : 'weft'}: ${e.message}\n`);
+      io.stderr(`${commandPrefix(argv)}${e.message}\n`);
       return EXIT_USAGE;
     }
     const message = e instanceof Error ? (e.stack ?? e.message) : String(e);

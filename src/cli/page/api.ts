@@ -137,6 +137,8 @@ export const MAX_PAGE_SSAA = 16;
 export interface CameraPoseJson {
   position: [number, number, number];
   target: [number, number, number];
+  /** Near clip distance, metres (default: the scene camera's); for macro views closer than it. */
+  near?: number;
 }
 
 /** One image variant of a batch render; unset fields take the FabricRenderParams values. */

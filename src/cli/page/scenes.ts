@@ -4,19 +4,38 @@
  * main.ts) when they exist.
  */
 import * as THREE from 'three';
-import type { FabricRenderParams, SceneFactory } from './api.ts';
+import type { FabricRenderParams, SceneFactory, SceneSetup } from './api.ts';
+import { applyCameraPose, checkCameraPose, renderCoverageMask, renderFabricAa, wantsAaPipeline } from './aa.ts';
+import { renderToPng } from './render.ts';
 import { assertParams } from '../../model/index.ts';
 import { WovenFabricMaterial } from '../../three/WovenFabricMaterial.ts';
 import { buildScene } from '../../three/scenes/index.ts';
 
-/** A WovenFabricMaterial on one of the fabric scenes (src/three/scenes). */
+/**
+ * A WovenFabricMaterial on one of the fabric scenes (src/three/scenes). `camera` overrides the
+ * scene's camera pose; `ssaa`, `post`, `cameras` or `variants` render through the anti-aliasing
+ * pipeline of aa.ts, `mask` adds a coverage mask of the fabric mesh.
+ */
 export const fabricScene: SceneFactory = ({ width, height, params, renderer }) => {
   const p = params as FabricRenderParams;
+  const pose = p.camera === undefined ? undefined : checkCameraPose(p.camera);
   const material = new WovenFabricMaterial({ fabric: assertParams(p.fabric), aaMode: p.aaMode, debugView: p.debugView });
   const built = buildScene(p.scene, material, { distance: p.distance, aspect: width / height, renderer, environment: p.environment !== false });
+  if (pose) applyCameraPose(built.camera, pose);
+  const aaScene = { renderer, scene: built.scene, camera: built.camera, mesh: built.mesh, material };
+  let render: SceneSetup['render'];
+  if (wantsAaPipeline(p)) {
+    render = () => renderFabricAa(aaScene, p, width, height);
+  } else if (p.mask) {
+    render = async () => {
+      const direct = await renderToPng(renderer, built.scene, built.camera, width, height);
+      return { ...direct, mask: renderCoverageMask(renderer, built.scene, built.camera, built.mesh, width, height) };
+    };
+  }
   return {
     scene: built.scene,
     camera: built.camera,
+    ...(render ? { render } : {}),
     dispose: () => {
       built.dispose();
       material.dispose();

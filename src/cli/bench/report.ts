@@ -1,0 +1,220 @@
+/**
+ * The quality bench's human-readable outputs: quality.md (tables) and error-vs-distance.svg
+ * (RMSE against distance per mode, written by hand: a few polylines need no plotting library).
+ */
+import type { Distance } from '../../three/scenes/index.ts';
+import type { QualityMode, QualityReport, QualityRow } from './quality.ts';
+
+function fmt(x: number | null | undefined, digits: number): string {
+  return x === null || x === undefined || !Number.isFinite(x) ? '–' : x.toFixed(digits);
+}
+
+function meanOf(xs: Array<number | null>): number | null {
+  const v = xs.filter((x): x is number => x !== null && Number.isFinite(x));
+  return v.length ? v.reduce((a, b) => a + b, 0) / v.length : null;
+}
+
+function find(rows: QualityRow[], scene: string, preset: string, distance: Distance, mode: QualityMode): QualityRow | undefined {
+  return rows.find((r) => r.scene === scene && r.preset === preset && r.distance === distance && r.mode === mode);
+}
+
+/** The goals of issue 3, checked on the numbers (informative: the bench asserts nothing). */
+function goalLines(r: QualityReport): string[] {
+  const o = r.options;
+  const lines: string[] = [];
+  const groups = o.scenes.flatMap((scene) => o.presets.map((preset) => ({ scene, preset })));
+  if (o.modes.includes('analytic') && o.modes.includes('ssaa4')) {
+    const far = o.distances.filter((d) => d !== 'near');
+    let ok = 0;
+    let n = 0;
+    const fails: string[] = [];
+    for (const g of groups) {
+      for (const d of far) {
+        const a = find(r.rows, g.scene, g.preset, d, 'analytic')?.rmse;
+        const s = find(r.rows, g.scene, g.preset, d, 'ssaa4')?.rmse;
+        if (a === null || a === undefined || s === null || s === undefined) continue;
+        n++;
+        if (a < s) ok++;
+        else fails.push(`${g.scene}/${g.preset}/${d}`);
+      }
+    }
+    lines.push(`- \`analytic\` RMSE below \`ssaa4\`'s at mid and far: ${ok} of ${n}${fails.length ? ` (not: ${fails.join(', ')})` : ''}`);
+  }
+  if (o.modes.includes('analytic') && o.modes.includes('none') && o.distances.includes('near')) {
+    let ok = 0;
+    let n = 0;
+    const fails: string[] = [];
+    for (const g of groups) {
+      const a = find(r.rows, g.scene, g.preset, 'near', 'analytic')?.rmse;
+      const z = find(r.rows, g.scene, g.preset, 'near', 'none')?.rmse;
+      if (a === null || a === undefined || z === null || z === undefined) continue;
+      n++;
+      if (a <= 1.1 * z) ok++;
+      else fails.push(`${g.scene}/${g.preset} (${(a / z).toFixed(2)}x)`);
+    }
+    lines.push(`- \`analytic\` RMSE at near within 10 % of \`none\`'s: ${ok} of ${n}${fails.length ? ` (not: ${fails.join(', ')})` : ''}`);
+  }
+  const af = r.flicker.filter((f) => f.mode === 'analytic');
+  if (af.length) {
+    const ok = af.filter((f) => f.flicker_ratio !== null && f.flicker_ratio <= 1.25);
+    lines.push(
+      `- \`analytic\` flicker at most 1.25 x the reference's: ${ok.length} of ${af.length} (${af.map((f) => `${f.scene}/${f.preset} ${fmt(f.flicker_ratio, 2)}`).join(', ')})`,
+    );
+  }
+  return lines;
+}
+
+export function qualityMarkdown(r: QualityReport): string {
+  const o = r.options;
+  const L: string[] = [];
+  L.push('# Image quality: `weft bench quality`', '');
+  L.push(
+    `Measured ${r.date.slice(0, 10)} at revision \`${r.revision.slice(0, 12)}${r.revision.endsWith('-dirty') ? '-dirty' : ''}\` in ${r.browser} (\`${r.flags.join(' ')}\`), ` +
+      `renderer "${r.renderer}", three r${r.three}, on ${r.machine.cpus} × ${r.machine.cpu}; ${Math.round(r.timings.total_s)} s in all${o.quick ? ' (`--quick`)' : ''}.`,
+    '',
+  );
+  L.push(
+    `- Stills ${o.width} × ${o.height}; reference: \`none\` with ${r.reference.ssaa} × ${r.reference.ssaa} = ${r.reference.samples_per_pixel} stratified jittered samples per pixel, ` +
+      `box filter, averaged in linear light, then the output transform (${r.tone_mapping} tone mapping, sRGB).`,
+    `- RMSE of sRGB values in [0, 1] and SSIM (ssim.js, luma, 11 × 11 windows) over the fabric's pixels (coverage mask at the pixel centres). ` +
+      `**Plane**: one calibrated view per distance, and only the image rows whose own pixels per thread fall in that distance's range count (a flat cloth to the horizon spans every distance in one image).`,
+    `- Distances (${r.distances})`,
+    `- Flicker: a ${r.flicker_reference.frames}-frame dolly at ${r.flicker_reference.width} × ${r.flicker_reference.height} on ${r.flicker_reference.scenes.join(', ') || 'no scene'}, ${r.flicker_reference.path}. ` +
+      `flicker ratio = a mode's flicker / that of the reference sequence (\`none\` with ${r.flicker_reference.samples_per_pixel} samples per pixel); 1.0 is perfect.`,
+    `- Modes: \`none\`, \`lod\`, \`prefilter\`, \`lod+prefilter\`, \`analytic\`: the material's, one sample per pixel; \`ssaa2\`, \`ssaa4\`: 2 × 2 and 4 × 4 stratified supersampling of \`none\`; ` +
+      `\`msaa\`: a 4-sample multisampled target; \`fxaa\`, \`smaa\`: three's FXAAPass / SMAAPass after OutputPass (all on \`none\`).`,
+    '',
+  );
+
+  L.push('## Summary: mean over scenes and presets', '');
+  L.push(`| mode | ${o.distances.map((d) => `RMSE ${d}`).join(' | ')} | ${o.distances.map((d) => `SSIM ${d}`).join(' | ')} | flicker ratio |`);
+  L.push(`|---|${o.distances.map(() => '---:').join('|')}|${o.distances.map(() => '---:').join('|')}|---:|`);
+  for (const mode of o.modes) {
+    const s = o.distances.map((d) => r.summary.find((x) => x.mode === mode && x.distance === d));
+    const fl = meanOf(r.flicker.filter((f) => f.mode === mode).map((f) => f.flicker_ratio));
+    L.push(`| \`${mode}\` | ${s.map((x) => fmt(x?.rmse, 4)).join(' | ')} | ${s.map((x) => fmt(x?.ssim, 3)).join(' | ')} | ${fmt(fl, 2)} |`);
+  }
+  L.push('');
+  const goals = goalLines(r);
+  if (goals.length) L.push('Goals of issue 3 on these numbers:', '', ...goals, '');
+
+  L.push('## Per scene and preset', '', 'Each cell: RMSE / SSIM. Flicker ratio from the dolly (the same for all three distances).', '');
+  for (const scene of o.scenes) {
+    for (const preset of o.presets) {
+      L.push(`### ${scene} / ${preset}`, '');
+      const views = o.distances.map((d) => r.views.find((v) => v.scene === scene && v.preset === preset && v.distance === d));
+      L.push(`| mode | ${o.distances.join(' | ')} | flicker ratio |`);
+      L.push(`|---|${o.distances.map(() => '---:').join('|')}|---:|`);
+      L.push(
+        `| *px / thread (repeat px), pixels* | ${views
+          .map((v) => (v ? `${fmt(v.px_per_thread.mean, v.px_per_thread.mean >= 10 ? 0 : 2)} (${fmt(v.px_per_thread.repeat, 1)}), ${v.metric_pixels}` : '–'))
+          .join(' | ')} | |`,
+      );
+      for (const mode of o.modes) {
+        const cells = o.distances.map((d) => {
+          const row = find(r.rows, scene, preset, d, mode);
+          return row ? `${fmt(row.rmse, 4)} / ${fmt(row.ssim, 3)}` : '–';
+        });
+        const fr = r.flicker.find((f) => f.scene === scene && f.preset === preset && f.mode === mode)?.flicker_ratio;
+        L.push(`| \`${mode}\` | ${cells.join(' | ')} | ${fmt(fr, 2)} |`);
+      }
+      L.push('');
+      if (o.grids) L.push(`![${scene} ${preset}: modes x distances](grid-${scene}-${preset}.png)`, '');
+    }
+  }
+  L.push(
+    '## The pictures',
+    '',
+    '- `grid-<scene>-<preset>.png`: rows are the reference and the modes, columns the distances (headed with the pixels per thread and per repeat at the image centre); ' +
+      'each cell is the image and its centre (outlined in yellow) magnified 4 times without filtering, captioned with its RMSE and SSIM.',
+    '- `error-vs-distance.svg`: RMSE against distance per mode (log scale), the mean over scenes and presets and each scene on its own.',
+    '',
+  );
+  return L.join('\n');
+}
+
+const PALETTE: Record<QualityMode, string> = {
+  none: '#d62728',
+  lod: '#ff7f0e',
+  prefilter: '#8c564b',
+  'lod+prefilter': '#e377c2',
+  analytic: '#2ca02c',
+  ssaa2: '#9ecae1',
+  ssaa4: '#1f77b4',
+  msaa: '#7f7f7f',
+  fxaa: '#bcbd22',
+  smaa: '#17becf',
+};
+
+function esc(s: string): string {
+  return s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
+}
+
+/** RMSE (log scale) against distance, one polyline per mode; panels: the mean, then each scene. */
+export function errorVsDistanceSvg(r: QualityReport): string {
+  const o = r.options;
+  const panels: Array<{ title: string; value: (mode: QualityMode, d: Distance) => number | null }> = [
+    { title: 'mean over scenes and presets', value: (m, d) => r.summary.find((s) => s.mode === m && s.distance === d)?.rmse ?? null },
+    ...o.scenes.map((scene) => ({
+      title: `${scene} (mean over presets)`,
+      value: (m: QualityMode, d: Distance) => meanOf(r.rows.filter((x) => x.scene === scene && x.mode === m && x.distance === d).map((x) => x.rmse)),
+    })),
+  ];
+  const all = panels.flatMap((p) => o.modes.flatMap((m) => o.distances.map((d) => p.value(m, d)))).filter((x): x is number => x !== null && x > 0);
+  let lo = Math.min(...all, 1);
+  let hi = Math.max(...all, 1e-3);
+  // Axis bounds on the 1-2-5 ladder around the data.
+  const ladder = (v: number, up: boolean) => {
+    const e = Math.floor(Math.log10(v));
+    const steps = [1, 2, 5, 10].map((m) => m * 10 ** e);
+    return up ? steps.find((t) => t >= v * (1 - 1e-9))! : [...steps].reverse().find((t) => t <= v * (1 + 1e-9))!;
+  };
+  lo = ladder(lo, false);
+  hi = ladder(hi, true);
+  if (!(hi > lo)) hi = lo * 10;
+  const pw = 300;
+  const ph = 260;
+  const m = { l: 58, r: 16, t: 34, b: 40 };
+  const legendW = 150;
+  const width = panels.length * (pw + m.l + m.r) + legendW;
+  const height = ph + m.t + m.b;
+  const S: string[] = [];
+  S.push(`<svg xmlns="http://www.w3.org/2000/svg" width="${width}" height="${height}" viewBox="0 0 ${width} ${height}" font-family="sans-serif" font-size="12">`);
+  S.push(`<rect width="${width}" height="${height}" fill="#ffffff"/>`);
+  const y = (v: number) => m.t + ph - ((Math.log10(v) - Math.log10(lo)) / (Math.log10(hi) - Math.log10(lo))) * ph;
+  const x = (i: number) => (o.distances.length === 1 ? pw / 2 : 20 + (i * (pw - 40)) / (o.distances.length - 1));
+  panels.forEach((p, k) => {
+    const ox = k * (pw + m.l + m.r) + m.l;
+    S.push(`<g transform="translate(${ox},0)">`);
+    S.push(`<text x="${pw / 2}" y="${m.t - 14}" text-anchor="middle" font-weight="bold">${esc(p.title)}</text>`);
+    S.push(`<rect x="0" y="${m.t}" width="${pw}" height="${ph}" fill="none" stroke="#333"/>`);
+    for (let e = Math.floor(Math.log10(lo)); e <= Math.ceil(Math.log10(hi)); e++) {
+      for (const f of [1, 2, 5]) {
+        const v = f * 10 ** e;
+        if (v < lo * (1 - 1e-9) || v > hi * (1 + 1e-9)) continue;
+        S.push(`<line x1="0" x2="${pw}" y1="${y(v).toFixed(1)}" y2="${y(v).toFixed(1)}" stroke="${f === 1 ? '#ccc' : '#eee'}"/>`);
+        S.push(`<text x="-6" y="${(y(v) + 4).toFixed(1)}" text-anchor="end">${Number(v.toPrecision(1))}</text>`);
+      }
+    }
+    o.distances.forEach((d, i) => S.push(`<text x="${x(i).toFixed(1)}" y="${m.t + ph + 18}" text-anchor="middle">${d}</text>`));
+    if (k === 0) S.push(`<text transform="translate(-44,${m.t + ph / 2}) rotate(-90)" text-anchor="middle">RMSE (sRGB, 0..1)</text>`);
+    for (const mode of o.modes) {
+      const pts = o.distances.map((d, i) => ({ i, v: p.value(mode, d) })).filter((q): q is { i: number; v: number } => q.v !== null && q.v > 0);
+      if (!pts.length) continue;
+      const colour = PALETTE[mode];
+      const dash = mode === 'analytic' || mode === 'none' ? '' : ' stroke-dasharray="5 3"';
+      const wide = mode === 'analytic' ? 3 : 1.6;
+      S.push(`<polyline fill="none" stroke="${colour}" stroke-width="${wide}"${dash} points="${pts.map((q) => `${x(q.i).toFixed(1)},${y(q.v).toFixed(1)}`).join(' ')}"><title>${esc(mode)}</title></polyline>`);
+      for (const q of pts) S.push(`<circle cx="${x(q.i).toFixed(1)}" cy="${y(q.v).toFixed(1)}" r="3" fill="${colour}"><title>${esc(`${mode} ${o.distances[q.i]}: ${q.v.toFixed(4)}`)}</title></circle>`);
+    }
+    S.push('</g>');
+  });
+  const lx = panels.length * (pw + m.l + m.r) + 10;
+  o.modes.forEach((mode, i) => {
+    const ly = m.t + 10 + i * 20;
+    S.push(`<line x1="${lx}" x2="${lx + 24}" y1="${ly}" y2="${ly}" stroke="${PALETTE[mode]}" stroke-width="${mode === 'analytic' ? 3 : 2}"${mode === 'analytic' || mode === 'none' ? '' : ' stroke-dasharray="5 3"'}/>`);
+    S.push(`<text x="${lx + 30}" y="${ly + 4}">${esc(mode)}</text>`);
+  });
+  S.push('</svg>');
+  return S.join('\n') + '\n';
+}

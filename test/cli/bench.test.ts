@@ -1,0 +1,223 @@
+// `weft bench quality`: calibration, metrics, options, and the --quick run end to end.
+import { spawn } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { isQualityArgsError, validateQualityOptions } from '../../src/cli/bench/args.ts';
+import { calibrateView, classifyScale, dollyPoses, focalPx, pixelScale, planeRowBands, threadSizes } from '../../src/cli/bench/calibrate.ts';
+import { flicker, maskRows, rmseOverMask, ssimOverMask, unpackMask } from '../../src/cli/bench/metrics.ts';
+import { QUALITY_MODES, QUALITY_QUICK, type QualityReport } from '../../src/cli/bench/quality.ts';
+import { decodePng, type RgbaImage } from '../../src/cli/image.ts';
+import { main, type CliIo } from '../../src/cli/main.ts';
+import { presets } from '../../src/model/index.ts';
+
+const ROOT = fileURLToPath(new URL('../../', import.meta.url));
+const BIN = join(ROOT, 'bin', 'weft.mjs');
+
+function noise(width: number, height: number, seed: number): RgbaImage {
+  const data = new Uint8Array(width * height * 4);
+  let s = seed;
+  for (let i = 0; i < data.length; i++) {
+    s = (s * 1103515245 + 12345) >>> 0;
+    data[i] = i % 4 === 3 ? 255 : s >>> 24;
+  }
+  return { width, height, data };
+}
+
+describe('calibration', () => {
+  it('puts each distance at its target at the image centre, inside MEASURE ranges', () => {
+    for (const scene of ['drape', 'sphere', 'plane'] as const) {
+      for (const preset of ['denim', 'redTwill', 'satin5', 'plain'] as const) {
+        const near = calibrateView(scene, presets[preset], 'near', 180);
+        const mid = calibrateView(scene, presets[preset], 'mid', 180);
+        const far = calibrateView(scene, presets[preset], 'far', 180);
+        expect(near.centre.repeatPx).toBeCloseTo(48, 6);
+        expect(mid.centre.threadPxU).toBeGreaterThanOrEqual(2);
+        expect(mid.centre.threadPxV).toBeLessThanOrEqual(4);
+        expect(far.centre.coarseThreadPx).toBeCloseTo(0.2, 6);
+        expect(classifyScale(near.centre)).toBe('near');
+        expect(classifyScale(mid.centre)).toBe('mid');
+        expect(classifyScale(far.centre)).toBe('far');
+        expect(near.cameraDistance).toBeLessThan(mid.cameraDistance);
+        expect(mid.cameraDistance).toBeLessThan(far.cameraDistance);
+        // The camera sits at the calibrated distance from its target, and clips well inside it.
+        const d = Math.hypot(...near.pose.position.map((p, i) => p - near.pose.target[i]!));
+        expect(d).toBeCloseTo(near.cameraDistance, 9);
+        expect(near.pose.near!).toBeLessThanOrEqual(d / 8 + 1e-12);
+      }
+    }
+  });
+
+  it('uses the pinhole scale px = size * H / (2 d tan(fov / 2))', () => {
+    const sizes = threadSizes(presets.denim, 'drape');
+    expect(sizes.u).toBeCloseTo(1.6 / 900, 12);
+    expect(sizes.v).toBeCloseTo(1.6 / 700, 12);
+    expect(sizes.repeat).toBeCloseTo((4 * 1.6) / 900, 12);
+    expect(pixelScale(sizes, 1, 180).threadPxU).toBeCloseTo(((1.6 / 900) * 180) / (2 * Math.tan((20 * Math.PI) / 180)), 9);
+    expect(focalPx(90)).toBeCloseTo(focalPx(180) / 2, 12);
+  });
+
+  it('splits plane images into rows of the wanted distance, sky rows in none', () => {
+    for (const distance of ['near', 'mid', 'far'] as const) {
+      const view = calibrateView('plane', presets.denim, distance, 180);
+      const bands = planeRowBands(view.pose, presets.denim, 180);
+      expect(bands).toHaveLength(180);
+      expect(bands[90]).toBe(distance); // the centre row is the calibrated one
+      expect(bands[0]).toBeNull(); // sky
+      expect(bands.filter((b) => b === distance).length).toBeGreaterThan(15);
+    }
+  });
+
+  it('dollies out along one ray with a constant ratio per frame', () => {
+    const poses = dollyPoses('plane', presets.denim, 60, 90);
+    expect(poses).toHaveLength(60);
+    const dist = poses.map((p) => Math.hypot(...p.position.map((x, i) => x - p.target[i]!)));
+    expect(dist[0]).toBeCloseTo(calibrateView('plane', presets.denim, 'near', 90).cameraDistance, 9);
+    expect(dist[59]).toBeCloseTo(calibrateView('plane', presets.denim, 'far', 90).cameraDistance, 9);
+    for (let i = 2; i < 60; i++) expect(dist[i]! / dist[i - 1]!).toBeCloseTo(dist[1]! / dist[0]!, 9);
+    expect(new Set(poses.map((p) => p.target.join(','))).size).toBe(1);
+  });
+});
+
+describe('metrics', () => {
+  const a = noise(40, 30, 1);
+  const b = noise(40, 30, 2);
+  const all = new Uint8Array(40 * 30).fill(1);
+
+  it('RMSE is 0 for equal images, 1/255 for a one-level shift, and only counts masked pixels', () => {
+    expect(rmseOverMask(a, a, all)).toBe(0);
+    const shifted = { ...a, data: a.data.map((v, i) => (i % 4 === 3 ? v : Math.min(255, v + 1))) };
+    const unclipped = maskRows(all, 40, () => true).map((m, p) => (a.data[p * 4]! < 255 && a.data[p * 4 + 1]! < 255 && a.data[p * 4 + 2]! < 255 ? m : 0));
+    expect(rmseOverMask(a, shifted, unclipped)).toBeCloseTo(1 / 255, 12);
+    const top = maskRows(all, 40, (y) => y < 15);
+    const half = { ...a, data: a.data.map((v, i) => (i >= 40 * 15 * 4 ? 0 : v)) };
+    expect(rmseOverMask(a, half, top)).toBe(0);
+    expect(rmseOverMask(a, b, new Uint8Array(40 * 30))).toBeNaN();
+  });
+
+  it('SSIM (ssim.js) is 1 for equal images and lower for different ones', () => {
+    expect(ssimOverMask(a, a, all)).toBeCloseTo(1, 9);
+    expect(ssimOverMask(a, b, all)).toBeLessThan(0.2);
+  });
+
+  it('flicker is 0 for a still sequence and the mean absolute change otherwise', () => {
+    expect(flicker([a, a, a], [all, all, all]).flicker).toBe(0);
+    const grey = (v: number): RgbaImage => ({ width: 4, height: 4, data: new Uint8Array(64).map((_, i) => (i % 4 === 3 ? 255 : v)) });
+    const m = new Uint8Array(16).fill(1);
+    expect(flicker([grey(0), grey(51), grey(0)], [m, m, m]).flicker).toBeCloseTo(0.2, 12);
+  });
+
+  it('unpacks the page mask layout (bit i of byte i >> 3, least significant first)', () => {
+    const mask = unpackMask(Buffer.from([0b00000101, 0b1]).toString('base64'), 3, 3);
+    expect(Array.from(mask)).toEqual([1, 0, 1, 0, 0, 0, 0, 0, 1]);
+    expect(() => unpackMask('AAAA', 3, 3)).toThrow(/needs 2 bytes/);
+  });
+});
+
+describe('weft bench quality options', () => {
+  it('takes the quick profile with --quick and checks every name', () => {
+    const q = validateQualityOptions({ quick: true });
+    expect(isQualityArgsError(q)).toBe(false);
+    if (isQualityArgsError(q)) return;
+    expect(q).toMatchObject({ ...QUALITY_QUICK, out: 'bench/results' });
+    const full = validateQualityOptions({});
+    expect(full).toMatchObject({ scenes: ['drape', 'sphere', 'plane'], presets: ['denim', 'redTwill', 'satin5', 'plain'], refSsaa: 16, dollyFrames: 60 });
+    expect(validateQualityOptions({ presets: 'red-twill,denim' })).toMatchObject({ presets: ['redTwill', 'denim'] });
+    expect(validateQualityOptions({ dollyScenes: 'none' })).toMatchObject({ dollyScenes: [] });
+    expect(validateQualityOptions({ modes: 'none,taa' })).toEqual({ error: 'weft bench quality: unknown mode "taa"' });
+    expect(validateQualityOptions({ refSsaa: '32' })).toEqual({ error: 'weft bench quality: --ref-ssaa must be an integer from 1 to 16, got "32"' });
+  });
+
+  it('is wired into weft: bad input exits 2 with one line', async () => {
+    let err = '';
+    const io: CliIo = { stdout: () => undefined, stderr: (t) => void (err += t) };
+    let ran: unknown;
+    expect(await main(['bench', 'quality', '--scenes', 'cube'], io, undefined, async (o) => void (ran = o))).toBe(2);
+    expect(err).toBe('weft bench quality: unknown scene "cube"\n');
+    expect(ran).toBeUndefined();
+    err = '';
+    expect(await main(['bench', 'quality', '--bogus'], io, undefined, async () => undefined)).toBe(2);
+    expect(err).toMatch(/^weft bench quality: unknown option '--bogus' \(see weft bench quality --help\)\n$/);
+    expect(await main(['bench', 'quality', '--quick', '--out', 'x'], io, undefined, async (o) => void (ran = o))).toBe(0);
+    expect(ran).toMatchObject({ quick: true, out: 'x', width: 160 });
+  });
+});
+
+describe('weft bench quality --quick, end to end', () => {
+  let report: QualityReport;
+  let out: string;
+  let stderr = '';
+  let code: number | null = null;
+  let seconds = 0;
+
+  beforeAll(async () => {
+    out = mkdtempSync(join(tmpdir(), 'weft-bench-'));
+    const t0 = Date.now();
+    code = await new Promise<number | null>((resolve, reject) => {
+      const child = spawn(process.execPath, [BIN, 'bench', 'quality', '--quick', '--out', out], { cwd: ROOT });
+      child.stderr.on('data', (d: Buffer) => (stderr += d.toString()));
+      child.on('error', reject);
+      child.on('close', resolve);
+    });
+    seconds = (Date.now() - t0) / 1000;
+    if (code === 0) report = JSON.parse(readFileSync(join(out, 'quality.json'), 'utf8')) as QualityReport;
+  }, 600_000);
+
+  it('exits 0, reports progress on stderr, and writes every output', () => {
+    expect(code, stderr).toBe(0);
+    expect(stderr).toMatch(/estimated/);
+    expect(stderr).toMatch(/\[\d+\/60\] plane denim far analytic: rmse/);
+    for (const f of ['quality.json', 'quality.md', 'error-vs-distance.svg', 'grid-plane-denim.png', 'grid-drape-denim.png']) {
+      expect(existsSync(join(out, f)), f).toBe(true);
+    }
+    expect(readFileSync(join(out, 'error-vs-distance.svg'), 'utf8')).toMatch(/^<svg[^>]*xmlns="http:\/\/www.w3.org\/2000\/svg"[\s\S]*<\/svg>\n$/);
+    const md = readFileSync(join(out, 'quality.md'), 'utf8');
+    expect(md).toMatch(/## Summary: mean over scenes and presets/);
+    expect(md).toMatch(/\| `analytic` \|/);
+    const grid = decodePng(readFileSync(join(out, 'grid-drape-denim.png')));
+    expect(grid.width).toBeGreaterThan(3 * 2 * 160);
+    expect(grid.height).toBeGreaterThan(11 * 90);
+    console.log(`weft bench quality --quick took ${seconds.toFixed(0)} s`);
+  });
+
+  it('writes valid JSON with every mode for every scene, preset and distance', () => {
+    expect(typeof report.revision).toBe('string');
+    expect(report.browser).toMatch(/^Chromium /);
+    expect(report.renderer).toMatch(/SwiftShader/);
+    expect(report.reference.samples_per_pixel).toBe(64);
+    expect(report.flicker_reference.samples_per_pixel).toBe(36);
+    for (const scene of ['plane', 'drape']) {
+      for (const distance of ['near', 'mid', 'far']) {
+        const group = report.rows.filter((r) => r.scene === scene && r.preset === 'denim' && r.distance === distance);
+        expect(group.map((r) => r.mode).sort()).toEqual([...QUALITY_MODES].sort());
+        for (const r of group) {
+          expect(r.rmse, `${scene} ${distance} ${r.mode}`).toBeGreaterThanOrEqual(0);
+          expect(r.rmse!).toBeLessThan(1);
+          expect(r.ssim!).toBeLessThanOrEqual(1);
+          expect(r.flicker_ratio!).toBeGreaterThan(0);
+          expect(r.pixels).toBeGreaterThan(100);
+          expect(r.nan_pixels).toBe(0);
+        }
+      }
+    }
+    expect(report.summary).toHaveLength(QUALITY_MODES.length * 3);
+    expect(report.views).toHaveLength(6);
+  });
+
+  it('ranks analytic below none in RMSE on the far plane', () => {
+    const far = (mode: string) => report.rows.find((r) => r.scene === 'plane' && r.distance === 'far' && r.mode === mode)!.rmse!;
+    expect(far('analytic')).toBeLessThan(far('none'));
+  });
+
+  it('ranks 4 x 4 supersampling above none at every distance (the accumulation works)', () => {
+    for (const scene of ['plane', 'drape']) {
+      for (const distance of ['near', 'mid', 'far']) {
+        const rmse = (mode: string) => report.rows.find((r) => r.scene === scene && r.distance === distance && r.mode === mode)!.rmse!;
+        expect(rmse('ssaa4'), `${scene} ${distance}`).toBeLessThan(rmse('none'));
+        expect(rmse('ssaa4'), `${scene} ${distance}`).toBeLessThan(rmse('ssaa2'));
+      }
+    }
+  });
+});
