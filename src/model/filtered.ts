@@ -9,7 +9,7 @@
 //
 // The footprint is the pixel's uv derivatives, as GLSL's dFdx(uv) and dFdy(uv) give them.
 import { D_AshikhminShirley, Fd_AshikhminShirley } from './brdf.ts';
-import { prepareFabric, shadeYarn, shadeYarnD, yarnColors, yarnFrame, yarnNormal, type FabricQuery, type PreparedFabric } from './fabric.ts';
+import { evaluateFabric, prepareFabric, shadeYarn, shadeYarnD, yarnColors, yarnFrame, yarnNormal, type FabricQuery, type PreparedFabric } from './fabric.ts';
 import type { FabricParams } from './params.ts';
 import { weaveLookup, type WeaveTable } from './weave.ts';
 import { crimpSlope, fract, hashU32, perturbedNormal, yarnBrightness } from './yarn.ts';
@@ -111,7 +111,7 @@ export function prefilterJitter(seed: number, k: number): [number, number] {
  */
 export function evaluateFabricPrefilter(params: FabricParams, q: FabricQuery, fp: Footprint, viewDistance: number, seed: number, lod: boolean): Vec3 {
   const threshold = PREFILTER_THRESHOLD_METRES / Math.max(viewDistance, 1e-6);
-  const shade = (uv: readonly [number, number]) => (lod ? evaluateFabricLod(params, { ...q, uv: [uv[0], uv[1]] }, fp) : evaluateFabricPoint(params, { ...q, uv: [uv[0], uv[1]] }));
+  const shade = (uv: readonly [number, number]) => (lod ? evaluateFabricLod(params, { ...q, uv: [uv[0], uv[1]] }, fp) : evaluateFabric(params, { ...q, uv: [uv[0], uv[1]] }));
   const sum = shade(q.uv);
   let count = 1;
   for (let k = 0; k < PREFILTER_MAX_SAMPLES - 1; k++) {
@@ -124,17 +124,6 @@ export function evaluateFabricPrefilter(params: FabricParams, q: FabricQuery, fp
     if (count > PREFILTER_MIN_SAMPLES && d < threshold) break;
   }
   return [sum[0] / count, sum[1] / count, sum[2] / count];
-}
-
-function evaluateFabricPoint(params: FabricParams, q: FabricQuery): Vec3 {
-  const f = prepareFabric(params);
-  const s = weaveLookup(f.table, f.threadsPerUnit, q.uv);
-  const N = yarnNormal(params, s);
-  const { kd, ks } = yarnColors(f, s);
-  const p = params;
-  const r = shadeYarn(s.warpUp, N, q.wi, q.wo, p.exponentAlong, p.exponentAcross, p.fresnelF0, kd, ks, N[2]);
-  const c = Math.max(dot(N, q.wi), 0);
-  return [r[0] * c, r[1] * c, r[2] * c];
 }
 
 // ---------------------------------------------------------------------------------------------
