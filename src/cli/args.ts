@@ -6,7 +6,7 @@ import { existsSync, readFileSync, statSync } from 'node:fs';
 import { basename, dirname, extname, resolve } from 'node:path';
 import { Command, CommanderError } from 'commander';
 import { findPreset, mergeParams, presetNames, type FabricParams } from '../model/index.ts';
-import { distances as DISTANCES, garmentScenes, sceneNames as SCENES, type AnySceneName, type Distance, type SceneName } from '../three/scenes/index.ts';
+import { clothSideNames, distances as DISTANCES, garmentScenes, sceneNames as SCENES, type AnySceneName, type ClothSideName, type Distance, type SceneName } from '../three/scenes/index.ts';
 import { checkRenderInputs, inputFileProblem, loadRenderInputs, type RawRenderInputs, type RenderInputs } from './renderInputs.ts';
 
 import { aaModes, debugViews, type AaMode, type DebugView } from '../three/WovenFabricMaterial.ts';
@@ -54,6 +54,8 @@ export interface RenderRequest extends RenderInputs {
   aa: AaMode;
   /** The material's debug view. */
   debug: DebugView;
+  /** Which faces of the cloth to draw; absent: the scene's own choice. */
+  side?: ClothSideName;
   /** --params resolved against the working directory, when given. */
   paramsPath?: string;
 }
@@ -86,6 +88,7 @@ export interface RawRenderOptions extends RawRenderInputs {
   ssaa: string;
   aa: string;
   debug: string;
+  side?: string;
 }
 
 const PREFIX = 'weft render: ';
@@ -103,6 +106,7 @@ export function defineRenderOptions(cmd: Command): Command {
     .option('--ssaa <n>', `supersampling per axis, 1..${MAX_SSAA} (1 = the raw one-sample shader)`, String(RENDER_DEFAULTS.ssaa))
     .option('--aa <mode>', `the fabric's anti-aliasing: ${aaModes.join(', ')}`, RENDER_DEFAULTS.aa)
     .option('--debug <view>', `debug view: ${debugViews.join(', ')} (lod: the LOD level / footprint per pixel)`, RENDER_DEFAULTS.debug)
+    .option('--side <faces>', `faces of the cloth to draw: ${clothSideNames.join(', ')} (back faces show the cloth's back weave; default: double for jeans and garments, else front)`)
     .option('--wash <seed|file>', "a wash: an integer seed (procedural, over the scene's uv layout) or a PNG / JPEG wash map over the garment's uv range")
     .option('--wash-strength <0..1>', 'scales the wash (default 1)')
     .option('--garment <file>', 'render this garment (.glb, .gltf or .obj with uvs) instead of --scene, framed on its bounding box');
@@ -164,6 +168,12 @@ export function validateRenderOptions(raw: RawRenderOptions, opts: ParseRenderAr
   if (typeof aa !== 'string') return aa;
   const debug = oneOf('debug view', raw.debug, debugViews);
   if (typeof debug !== 'string') return debug;
+  let side: ClothSideName | undefined;
+  if (raw.side !== undefined) {
+    const s = oneOf('side', raw.side, clothSideNames);
+    if (typeof s !== 'string') return s;
+    side = s;
+  }
   const ssaa = Number(raw.ssaa);
   if (!/^[0-9]+$/.test(raw.ssaa) || ssaa < 1 || ssaa > MAX_SSAA) {
     return { error: `${PREFIX}--ssaa must be an integer from 1 to ${MAX_SSAA}, got "${raw.ssaa}"` };
@@ -183,7 +193,7 @@ export function validateRenderOptions(raw: RawRenderOptions, opts: ParseRenderAr
     return { error: `${PREFIX}cannot write "${out}": directory "${dirname(out)}" does not exist` };
   }
 
-  const request: RenderRequest = { preset, scene, width, height, out, outPath, distance, ssaa, aa, debug, fabric: base, ...inputs.inputs };
+  const request: RenderRequest = { preset, scene, width, height, out, outPath, distance, ssaa, aa, debug, ...(side ? { side } : {}), fabric: base, ...inputs.inputs };
   if (raw.params !== undefined) {
     const paramsPath = resolve(cwd, raw.params);
     const params = readParams(raw.params, paramsPath);

@@ -8,7 +8,7 @@
 import { D_AshikhminShirley, F_Schlick, Fd_AshikhminShirley, Fr_AshikhminShirley } from './brdf.ts';
 import { hexToLinear } from './color.ts';
 import type { FabricParams } from './params.ts';
-import { buildWeaveTable, weaveLookup, type WeaveSample, type WeaveTable } from './weave.ts';
+import { backPattern, buildWeaveTable, weaveLookup, type WeaveSample, type WeaveTable } from './weave.ts';
 import { perturbedNormal, yarnBrightness, yarnOcclusion, yarnPerturbation } from './yarn.ts';
 import { cross, dot, normalize, type Vec3 } from './vec3.ts';
 
@@ -41,6 +41,22 @@ export function prepareFabric(params: FabricParams): PreparedFabric {
     prepared.set(params, p);
   }
   return p;
+}
+
+const backs = new WeakMap<FabricParams, FabricParams>();
+
+/**
+ * The same cloth seen from its back: every cell's top yarn flips (backPattern); yarns, colours
+ * and noise stay, since they are the same yarns. Cached per parameter object, like prepareFabric,
+ * so that the back's prepared tables and statistics are built once.
+ */
+export function fabricBack(params: FabricParams): FabricParams {
+  let b = backs.get(params);
+  if (!b) {
+    b = { ...params, pattern: backPattern(params.pattern) };
+    backs.set(params, b);
+  }
+  return b;
 }
 
 export interface FabricQuery {

@@ -108,6 +108,16 @@ export function weaveLookup(table: WeaveTable, threadsPerUnit: readonly [number,
   };
 }
 
+/**
+ * The pattern seen from the back of the cloth, at the same (u, v): where the warp is on top of
+ * the face, the weft is on top of the back, so every cell flips. (Seen from behind, the cloth is
+ * mirrored; the shading frame on back faces is mirrored with it, see docs/MODEL.md, "Back faces".)
+ * A warp-faced 3/1 twill (denim's face) becomes a weft-faced 1/3 twill.
+ */
+export function backPattern(pattern: WeavePattern): WeavePattern {
+  return { rows: pattern.rows.map((row) => row.map((c) => (c === 1 ? 0 : 1))) };
+}
+
 /** Share of the repeat's cells where the warp is on top. */
 export function warpCoverage(pattern: WeavePattern): number {
   let n = 0;

@@ -24,6 +24,8 @@ struct FabricParams {
   float noiseAmount;
   // Derived on the CPU (fabricStatistics): crimp slope variance over warp and weft cells.
   vec2 crimpRampShare;
+  // The same for the back (fabricBack(params)).
+  vec2 crimpRampShareBack;
 };
 `;
 

@@ -107,8 +107,10 @@ vec2 boxSawtooth(float t, float w) {
   return vec2(mean, max(meanSq - mean * mean, 0.0));
 }
 
+// The back's table is the face's complement: i * j cells minus the face's warp cells.
 float weaveSatAt(highp usampler2D sat, int i, int j) {
-  return float(texelFetch(sat, ivec2(i, j), 0).x);
+  float warpCells = float(texelFetch(sat, ivec2(i, j), 0).x);
+  return fabricBack ? float(i * j) - warpCells : warpCells;
 }
 
 float weaveIntegral(highp usampler2D sat, float W, float H, float x, float y) {
@@ -262,7 +264,7 @@ vec3 stripRamp(FabricParams p, highp sampler2D crimpEnds, ivec2 patternSize, boo
   int H = patternSize.y;
   int slot = crossingWarp ? W + ((line % H) + H) % H : ((line % W) + W) % W;
   float xc = 0.5 * (x0 + x1);
-  vec2 ends = texelFetch(crimpEnds, ivec2(slot, 0), 0).rg;
+  vec2 ends = texelFetch(crimpEnds, ivec2(slot, fabricBack ? 1 : 0), 0).rg;
   float c = p.yarnCrimp;
   float w = 2.0 * c * (x1 - x0);
   return vec3(xc < 0.5 ? ends.x : ends.y, c * (2.0 * xc - 1.0), w * w / 12.0);
@@ -273,7 +275,8 @@ FilteredYarn stripYarn(FabricParams p, bool warpUp, bool resolved, float acrossL
   FilteredYarn o;
   float fibreVar = p.fibreCurvature * p.fibreCurvature / 3.0;
   bool given = ramp.x >= 0.0;
-  float rampShare = given ? ramp.x : (warpUp ? p.crimpRampShare.x : p.crimpRampShare.y);
+  vec2 typeShares = fabricBack ? p.crimpRampShareBack : p.crimpRampShare;
+  float rampShare = given ? ramp.x : (warpUp ? typeShares.x : typeShares.y);
   float rampVar = fibreVar + (given ? ramp.z : p.yarnCrimp * p.yarnCrimp / 3.0);
   float acrossMean = 0.0;
   float acrossVar = p.yarnCurvature * p.yarnCurvature / 3.0;
@@ -356,7 +359,7 @@ void filteredPixel(FabricParams p, highp usampler2D weave, highp usampler2D sat,
   float U0 = U - 0.5 * bu;
   float V0 = V - 0.5 * bv;
   vec4 fp = vec4(U0, V0, U + 0.5 * bu, V + 0.5 * bv);
-  ivec2 size = textureSize(weave, 0);
+  ivec2 size = weaveRepeat(weave);
   // What the strip and cell levels share between their entries: the strips' extents and the
   // coverages (36 texel fetches each), only where the levels have weight.
   bool shortIsU = bu <= bv;

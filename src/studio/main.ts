@@ -19,7 +19,7 @@ import {
 } from '../model/index.ts';
 import { scaleWash, washFromPixels, washImageFormat, type WashPixels } from '../model/washImage.ts';
 import { aaModes, debugViews, WovenFabricMaterial, type AaMode, type DebugView } from '../three/WovenFabricMaterial.ts';
-import { buildScene, distances, garmentScenes, sceneNames, type AnySceneName, type Distance, type FabricScene } from '../three/scenes/index.ts';
+import { buildScene, clothSide, distances, garmentScenes, sceneNames, type AnySceneName, type Distance, type FabricScene } from '../three/scenes/index.ts';
 import { loadGarment } from '../three/garment.ts';
 import { buildGarmentScene, sceneWashLayout, washSizeFor, type WashLayout } from '../three/garmentScene.ts';
 import { createWashTexture } from '../three/washTexture.ts';
@@ -64,6 +64,11 @@ function fill(select: HTMLSelectElement, values: readonly string[], labels: (v: 
 
 function buildCurrent(): FabricScene {
   const opts = { distance: state.distance, aspect: canvas.clientWidth / Math.max(canvas.clientHeight, 1), renderer };
+  const side = clothSide(state.scene);
+  if (material.side !== side) {
+    material.side = side; // one program per side (three's DOUBLE_SIDED define)
+    material.needsUpdate = true;
+  }
   if (state.scene !== 'garment') return buildScene(state.scene, material, opts);
   if (!garment) throw new Error('no garment file is loaded');
   return buildGarmentScene(garment.geometry, material, opts);

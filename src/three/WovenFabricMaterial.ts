@@ -132,13 +132,22 @@ fabricPx = washFabric(fabric, texture(fabricWash, vUv * fabricWashTransform.xy +
 #endif
 fabricDuvDy = dFdy(vUv);
 {
-  // The cloth frame in view space: geometric normal, tangent along u, bitangent along v.
+  // The back of the cloth shows the back's weave (fabricBack). three flips the winding for
+  // BackSide, so there every drawn face is a back face.
+#ifdef FLIP_SIDED
+  fabricBack = gl_FrontFacing;
+#else
+  fabricBack = !gl_FrontFacing;
+#endif
+  // The cloth frame in view space: geometric normal, tangent along u, bitangent along v. On a
+  // back face three has turned the normal towards the viewer; u and v keep their directions, so
+  // the frame is the face's mirrored, as the cloth is when seen from behind.
   fabricNg = normalize(normal);
   vec3 Tu;
   vec3 Tv;
   if (dot(vFabricTangent.xyz, vFabricTangent.xyz) > 0.25) {
     Tu = vFabricTangent.xyz;
-    Tv = cross(fabricNg, Tu) * vFabricTangent.w;
+    Tv = cross(fabricNg, Tu) * vFabricTangent.w * (fabricBack ? -1.0 : 1.0);
   } else {
     fabricDerivativeFrame(-vViewPosition, fabricNg, vUv, Tu, Tv);
   }

@@ -1,7 +1,7 @@
 // Fabric parameters -> GPU state: the FabricParams uniform struct and the weave-table texture.
 // Both are derived from the model (prepareFabric, buildWeaveTable), never retyped.
 import * as THREE from 'three';
-import { buildWeaveTable, fabricStatistics, hexToLinear, noisePrefixTable, patternSize, type FabricParams, type WeaveTable } from '../model/index.ts';
+import { buildWeaveTable, fabricBack, fabricStatistics, hexToLinear, noisePrefixTable, patternSize, type FabricParams, type WeaveTable } from '../model/index.ts';
 
 export interface FabricUniformStruct {
   threadsPerUnit: THREE.Vector2;
@@ -19,6 +19,7 @@ export interface FabricUniformStruct {
   weftSpecular: THREE.Vector3;
   noiseAmount: number;
   crimpRampShare: THREE.Vector2;
+  crimpRampShareBack: THREE.Vector2;
 }
 
 export function createFabricUniformStruct(): FabricUniformStruct {
@@ -38,6 +39,7 @@ export function createFabricUniformStruct(): FabricUniformStruct {
     weftSpecular: new THREE.Vector3(),
     noiseAmount: 0,
     crimpRampShare: new THREE.Vector2(),
+    crimpRampShareBack: new THREE.Vector2(),
   };
 }
 
@@ -58,6 +60,7 @@ export function writeFabricUniforms(u: FabricUniformStruct, p: FabricParams): vo
   u.weftSpecular.fromArray(hexToLinear(p.weftSpecular));
   u.noiseAmount = p.noiseAmount;
   u.crimpRampShare.fromArray(fabricStatistics(p).crimpRampShare);
+  u.crimpRampShareBack.fromArray(fabricStatistics(fabricBack(p)).crimpRampShare);
 }
 
 /** A data texture read with texelFetch only: nearest, no mipmaps, rows as given. */
@@ -76,14 +79,27 @@ function texelFetchTexture(
   return tex;
 }
 
-/** The weave table as an RGBA16UI texture, one texel a cell, sampled with texelFetch. */
+/**
+ * The face's and the back's weave tables stacked in one table of twice the height: face rows
+ * first, then the back's (src/shaders/weave.glsl.ts reads the half that gl_FrontFacing picks).
+ */
+export function stackedWeaveTable(p: FabricParams): WeaveTable {
+  const face = buildWeaveTable(p.pattern);
+  const back = buildWeaveTable(fabricBack(p).pattern);
+  const texels = new Uint16Array(face.texels.length * 2);
+  texels.set(face.texels);
+  texels.set(back.texels, face.texels.length);
+  return { width: face.width, height: face.height * 2, texels };
+}
+
+/** A (stacked) weave table as an RGBA16UI texture, one texel a cell, sampled with texelFetch. */
 export function createWeaveTexture(table: WeaveTable): THREE.DataTexture {
   return texelFetchTexture(table.texels, table.width, table.height, THREE.RGBAIntegerFormat, THREE.UnsignedShortType, 'RGBA16UI');
 }
 
 /** Upload a pattern: reuse the texture's storage when the size is unchanged, else make a new one. */
 export function updateWeaveTexture(tex: THREE.DataTexture | null, p: FabricParams): THREE.DataTexture {
-  const table = buildWeaveTable(p.pattern);
+  const table = stackedWeaveTable(p);
   if (tex && tex.image.width === table.width && tex.image.height === table.height) {
     (tex.image.data as Uint16Array).set(table.texels);
     tex.needsUpdate = true;
@@ -120,9 +136,14 @@ export function createNoisePrefixTexture(): THREE.DataTexture {
 
 /**
  * Where the pattern's floats end, per column and row (src/model/filtered.ts fabricStatistics
- * crimpEnds), as an RG32F texture of W + H texels in one row, read with texelFetch.
+ * crimpEnds), as an RG32F texture of W + H texels a row, read with texelFetch: the face's in row
+ * 0, the back's in row 1.
  */
 export function createCrimpEndsTexture(p: FabricParams): THREE.DataTexture {
-  const ends = fabricStatistics(p).crimpEnds;
-  return texelFetchTexture(ends.slice(), ends.length / 2, 1, THREE.RGFormat, THREE.FloatType, 'RG32F');
+  const face = fabricStatistics(p).crimpEnds;
+  const back = fabricStatistics(fabricBack(p)).crimpEnds;
+  const data = new Float32Array(face.length * 2);
+  data.set(face);
+  data.set(back, face.length);
+  return texelFetchTexture(data, face.length / 2, 2, THREE.RGFormat, THREE.FloatType, 'RG32F');
 }

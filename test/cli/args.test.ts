@@ -129,6 +129,12 @@ describe('parseRenderArgs', () => {
     expect((parse('--aa', 'lod+prefilter', '--debug', 'lod') as RenderRequest).aa).toBe('lod+prefilter');
   });
 
+  it('--side picks the faces drawn; without it the scene chooses', () => {
+    expect(parse('--side', 'both')).toEqual({ error: 'weft render: unknown side "both"; choose one of front, back, double' });
+    expect((parse('--side', 'double') as RenderRequest).side).toBe('double');
+    expect((parse('--scene', 'jeans') as RenderRequest).side).toBeUndefined();
+  });
+
   it('rejects a bad --ssaa and a supersampled size over the limit', () => {
     expect(parse('--ssaa', '0')).toEqual({ error: 'weft render: --ssaa must be an integer from 1 to 8, got "0"' });
     expect(parse('--width', '4096', '--ssaa', '3')).toEqual({

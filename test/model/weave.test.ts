@@ -1,5 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { buildWeaveTable, weaveLookup, warpCoverage } from '../../src/model/weave.ts';
+import { backPattern, buildWeaveTable, weaveLookup, warpCoverage } from '../../src/model/weave.ts';
+import { fabricBack } from '../../src/model/fabric.ts';
+import { buildWeaveSat } from '../../src/model/filtered.ts';
 import { satinPattern, twillPattern, presets } from '../../src/model/presets.ts';
 import { PLAIN_PATTERN } from '../../src/model/params.ts';
 
@@ -96,5 +98,35 @@ describe('weave lookup', () => {
     expect(warpCoverage(presets.plain.pattern)).toBe(0.5);
     expect(warpCoverage(presets.irawanDenim.pattern)).toBeCloseTo(15 / 18, 12);
     expect(warpCoverage(presets.irawanSilkShantung.pattern)).toBeCloseTo(16 / 48, 12);
+  });
+});
+
+describe('the back of the cloth', () => {
+  it("denim's face is a warp-faced 3/1 twill, its back the weft-faced 1/3 twill", () => {
+    const face = presets.denim;
+    const back = fabricBack(face);
+    expect(warpCoverage(face.pattern)).toBe(0.75);
+    expect(warpCoverage(back.pattern)).toBe(0.25);
+    // Same cell, other yarn on top, and each cell flips.
+    const f = buildWeaveTable(face.pattern);
+    const b = buildWeaveTable(back.pattern);
+    for (let j = 0; j < 4; j++) for (let i = 0; i < 4; i++) expect(cell(b, i, j).warpUp).toBe(!cell(f, i, j).warpUp);
+    // On the back a weft yarn floats over three ends.
+    expect(cell(b, 1, 0)).toMatchObject({ warpUp: false, length: 3 });
+    // Yarns and colours are the same yarns.
+    expect({ ...back, pattern: face.pattern }).toEqual(face);
+    expect(fabricBack(face)).toBe(back); // cached: prepared tables are built once
+    expect(backPattern(back.pattern)).toEqual(face.pattern);
+  });
+
+  it("the back's summed-area table is the face's complement (what the GPU derives from the face's)", () => {
+    for (const p of [presets.denim, presets.satin5, presets.irawanSilkShantung]) {
+      const f = buildWeaveTable(p.pattern);
+      const fs = buildWeaveSat(f);
+      const bs = buildWeaveSat(buildWeaveTable(backPattern(p.pattern)));
+      for (let j = 0; j <= f.height; j++) for (let i = 0; i <= f.width; i++) {
+        expect(bs[j * (f.width + 1) + i]).toBe(i * j - fs[j * (f.width + 1) + i]);
+      }
+    }
   });
 });

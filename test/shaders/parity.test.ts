@@ -4,7 +4,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { rng } from '../helpers/rng.ts';
 import { startHarness, type Harness } from '../../src/cli/harness.ts';
 import {
-  evaluateFabric, evaluateFabricFiltered, evaluateFabricLod, evaluateFabricPrefilter,
+  evaluateFabric, evaluateFabricFiltered, fabricBack, evaluateFabricLod, evaluateFabricPrefilter,
   prepareFabric, presetNames, presets, weaveLookup, fract, type FabricParams, type Footprint,
 } from '../../src/model/index.ts';
 import type { ProbeCaseJson } from '../../src/cli/page/api.ts';
@@ -140,20 +140,29 @@ describe('GPU parity of the filtered modes', () => {
     await harness?.close();
   });
 
-  const modes = {
+  // `back`: the GLSL reads the back's tables (fabricBack, set on back faces by the material) of
+  // the face's uploads; the reference evaluates the model's fabricBack(params).
+  const modes: Record<string, { glsl: string; ref: (p: FabricParams, c: ProbeCaseJson, fp: Footprint, k: number) => number[]; back?: boolean }> = {
     lod: { glsl: 'return evaluateFabricLod(fabric, fabricWeave, uv, wi, wo, dUVdx, dUVdy);', ref: (p: FabricParams, c: ProbeCaseJson, fp: Footprint) => evaluateFabricLod(p, c, fp) },
     analytic: { glsl: 'return evaluateFabricFiltered(fabric, fabricWeave, fabricWeaveSat, fabricNoiseSums, fabricCrimpEnds, uv, wi, wo, dUVdx, dUVdy);', ref: (p: FabricParams, c: ProbeCaseJson, fp: Footprint) => evaluateFabricFiltered(p, c, fp) },
     prefilter: {
       glsl: 'return evaluateFabricPrefilter(fabric, fabricWeave, uv, wi, wo, dUVdx, dUVdy, 1.5, uint(gl_FragCoord.x) + 7u, false);',
       ref: (p: FabricParams, c: ProbeCaseJson, fp: Footprint, k: number) => evaluateFabricPrefilter(p, c, fp, 1.5, (k % 1024) + 7, false),
     },
-  } as const;
+    'none, back face': { glsl: 'fabricBack = true; return evaluateFabric(fabric, fabricWeave, uv, wi, wo);', ref: (p: FabricParams, c: ProbeCaseJson) => evaluateFabric(p, c), back: true },
+    'analytic, back face': {
+      glsl: 'fabricBack = true; return evaluateFabricFiltered(fabric, fabricWeave, fabricWeaveSat, fabricNoiseSums, fabricCrimpEnds, uv, wi, wo, dUVdx, dUVdy);',
+      ref: (p: FabricParams, c: ProbeCaseJson, fp: Footprint) => evaluateFabricFiltered(p, c, fp),
+      back: true,
+    },
+  };
 
   for (const [mode, m] of Object.entries(modes)) {
     it.each(['denim', 'redTwill', 'satin5', 'plain', 'irawanSilkShantung'] as const)(`${mode}: GLSL matches the reference: %s`, async (name) => {
-      const p = presets[name];
+      const face = presets[name];
+      const p = m.back ? fabricBack(face) : face;
       const cases = footprintCases(p, name.length * 104729 + mode.length);
-      const gpu = await harness.page.evaluate(([fabric, c, body]) => window.weft!.probe(fabric, c, body), [p, cases, m.glsl] as const);
+      const gpu = await harness.page.evaluate(([fabric, c, body]) => window.weft!.probe(fabric, c, body), [face, cases, m.glsl] as const);
       let bad = 0;
       let worst = 0;
       for (let k = 0; k < cases.length; k++) {

@@ -2,8 +2,11 @@
 // fog render without GL errors or NaN, and parameter changes never compile a new program.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { startHarness, type Harness } from '../../src/cli/harness.ts';
-import { presets } from '../../src/model/index.ts';
+import { hexToLinear, presets } from '../../src/model/index.ts';
 import { WovenFabricMaterial } from '../../src/three/WovenFabricMaterial.ts';
+import { decodePng, type RgbaImage } from '../../src/cli/image.ts';
+import { unpackMask } from '../../src/cli/bench/metrics.ts';
+import type { FabricRenderParams } from '../../src/cli/page/api.ts';
 
 describe('WovenFabricMaterial in a browser', () => {
   let harness: Harness;
@@ -34,6 +37,56 @@ describe('WovenFabricMaterial in a browser', () => {
     expect(r.versionChanges).toBe(0);
     expect(harness.errors).toEqual([]);
   });
+
+  // Back faces show the back's weave (docs/MODEL.md item 13).
+  describe('the back of the cloth', () => {
+    /** Mean rgb (0..255) over the cloth's pixels, and how many there are. */
+    function clothMean(img: RgbaImage, mask: Uint8Array): { rgb: number[]; pixels: number } {
+      const sum = [0, 0, 0];
+      let n = 0;
+      for (let p = 0; p < img.width * img.height; p++) {
+        if (!mask[p]) continue;
+        n++;
+        for (let c = 0; c < 3; c++) sum[c] += img.data[p * 4 + c]!;
+      }
+      return { rgb: sum.map((v) => v / Math.max(n, 1)), pixels: n };
+    }
+
+    // The endless plane from 30 cm above and from 30 cm below, looking at the same stretch of cloth.
+    const above = { position: [0, 0.3, 0], target: [0, 0, -1.6] } as FabricRenderParams['camera'];
+    const below = { position: [0, -0.3, 0], target: [0, 0, -1.6] } as FabricRenderParams['camera'];
+
+    async function render(side: 'front' | 'back' | 'double', aaMode: 'none' | 'analytic') {
+      const params: FabricRenderParams = { fabric: presets.denim, scene: 'plane', distance: 'near', aaMode, side, mask: true, cameras: [above!, below!] };
+      const r = await harness.render({ width: 96, height: 64, scene: 'fabric', toneMapping: 'neutral', params });
+      const b = r.batch!;
+      return [0, 1].map((k) => clothMean(decodePng(Buffer.from(b.images[0]![k]!, 'base64')), unpackMask(b.masks![k]!, 96, 64)));
+    }
+
+    it.each(['none', 'analytic'] as const)('denim shows its indigo face from above and its white weft back from below (%s)', async (aaMode) => {
+      const [face, back] = await render('double', aaMode);
+      expect(face!.pixels).toBeGreaterThan(96 * 64 * 0.3);
+      expect(back!.pixels).toBeGreaterThan(96 * 64 * 0.3);
+      // Face: three quarters indigo warp, blue well above red. Back: three quarters undyed weft,
+      // whose colour is nearly neutral (red / blue of the weft colour 0.87 in linear light).
+      const [wr, , wb] = hexToLinear(presets.denim.weftDiffuse);
+      expect(face!.rgb[2]! / face!.rgb[0]!).toBeGreaterThan(1.4);
+      expect(back!.rgb[2]! / back!.rgb[0]!).toBeLessThan(1.15);
+      expect(wr! / wb!).toBeGreaterThan(0.85); // the premise: the weft is nearly neutral
+      expect(harness.errors).toEqual([]);
+    });
+
+    it('front faces only: nothing from below; back faces only: nothing from above, the same back from below', async () => {
+      const [frontAbove, frontBelow] = await render('front', 'analytic');
+      const [backAbove, backBelow] = await render('back', 'analytic');
+      const [, doubleBelow] = await render('double', 'analytic');
+      expect(frontAbove!.pixels).toBeGreaterThan(0);
+      expect(frontBelow!.pixels).toBe(0);
+      expect(backAbove!.pixels).toBe(0);
+      expect(backBelow!.pixels).toBe(doubleBelow!.pixels);
+      for (let c = 0; c < 3; c++) expect(Math.abs(backBelow!.rgb[c]! - doubleBelow!.rgb[c]!)).toBeLessThan(1);
+    });
+  });
 });
 
 describe('WovenFabricMaterial in Node', () => {
@@ -58,7 +111,7 @@ describe('WovenFabricMaterial in Node', () => {
     expect(m.weaveTexture.version).toBe(version + 1);
     m.setFabric({ pattern: presets.satin5.pattern }); // 5x5: a new texture
     expect(m.weaveTexture).not.toBe(tex);
-    expect([m.weaveTexture.image.width, m.weaveTexture.image.height]).toEqual([5, 5]);
+    expect([m.weaveTexture.image.width, m.weaveTexture.image.height]).toEqual([5, 10]); // face and back
     m.dispose();
   });
 

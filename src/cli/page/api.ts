@@ -118,6 +118,11 @@ export interface FabricRenderParams {
   /** The material's debug view (default 'none'). */
   debugView?: 'none' | 'lod';
   /**
+   * Which faces of the cloth are drawn (back faces show the cloth's back weave); default the
+   * scene's (src/three/scenes clothSide: double for the jeans and garments, else front).
+   */
+  side?: 'front' | 'back' | 'double';
+  /**
    * N x N stratified jittered supersampling (1 to 16; src/cli/page/aa.ts): N² sub-pixel-jittered
    * renders averaged in linear light, then one output transform. Setting it (or `post`) selects
    * the anti-aliasing pipeline of aa.ts; 1 renders the pixel centres, like the direct render.

@@ -9,7 +9,7 @@ import { applyCameraPose, checkCameraPose, renderCoverageMask, renderFabricAa, w
 import { renderToPng } from './render.ts';
 import { assertParams, generateWash, washHeightFor } from '../../model/index.ts';
 import { WovenFabricMaterial } from '../../three/WovenFabricMaterial.ts';
-import { buildScene } from '../../three/scenes/index.ts';
+import { buildScene, clothSide, clothSideOf } from '../../three/scenes/index.ts';
 import { createWashTexture } from '../../three/washTexture.ts';
 import { buildGarmentScene, sceneWashLayout, washSizeFor } from '../../three/garmentScene.ts';
 import type { UvBounds, WashMap } from '../../model/wash.ts';
@@ -24,7 +24,9 @@ export const fabricScene: SceneFactory = async ({ width, height, params, rendere
   const p = params as FabricRenderParams;
   const garment = p.garment ? await loadGarmentFile(p.garment) : null;
   const pose = p.camera === undefined ? undefined : checkCameraPose(p.camera);
-  const material = new WovenFabricMaterial({ fabric: assertParams(p.fabric), aaMode: p.aaMode, debugView: p.debugView });
+  const material = new WovenFabricMaterial({
+    fabric: assertParams(p.fabric), aaMode: p.aaMode, debugView: p.debugView, side: p.side ? clothSideOf[p.side] : clothSide(garment ? 'garment' : p.scene),
+  });
   const washTexture = p.wash ? applyWash(material, p.scene, p.wash, garment?.uvBounds) : null;
   const sceneOptions = { distance: p.distance, aspect: width / height, renderer, environment: p.environment !== false };
   const built = garment ? buildGarmentScene(garment.geometry, material, sceneOptions) : buildScene(p.scene, material, sceneOptions);

@@ -50,6 +50,23 @@ export const metresPerUv: Readonly<Record<AnySceneName, number>> = Object.freeze
   jeans: jeansLayout.metresPerUv,
 });
 
+/**
+ * Which sides of the cloth a scene draws. A garment shows its inside at the waist and the hems,
+ * so the jeans and loaded garments are double-sided (back faces show the cloth's back weave, see
+ * WovenFabricMaterial). The closed sphere and the endless plane never show their back. The
+ * drape's corner cones do, wrongly: about a thousand triangles of each face the box and lie
+ * outside the side sheets, so drawn double-sided the corners turn to the back's white weft
+ * when seen from outside. The test scenes therefore draw front faces only, as they always have.
+ */
+export function clothSide(name: AnySceneName | 'garment'): THREE.Side {
+  return name === 'jeans' || name === 'garment' ? THREE.DoubleSide : THREE.FrontSide;
+}
+
+/** The sides a user can ask for (`weft render --side`), as three's Side constants. */
+export const clothSideNames = ['front', 'back', 'double'] as const;
+export type ClothSideName = (typeof clothSideNames)[number];
+export const clothSideOf: Readonly<Record<ClothSideName, THREE.Side>> = Object.freeze({ front: THREE.FrontSide, back: THREE.BackSide, double: THREE.DoubleSide });
+
 export interface FabricScene {
   scene: THREE.Scene;
   camera: THREE.PerspectiveCamera;
