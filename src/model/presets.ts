@@ -54,7 +54,7 @@ export const presets = {
     threadsPerUnitU: 900, threadsPerUnitV: 700,
     exponentAlong: 30, exponentAcross: 2,
     fibresPerYarn: 7, fibreCurvature: 0.35, yarnCurvature: 0.6, fibreSlope: 0.6, yarnCrimp: 0.5,
-    warpDiffuse: '#1a3466', weftDiffuse: '#aaa599', warpSpecular: '#3a4a6a', weftSpecular: '#6a6a6a',
+    warpDiffuse: '#263460', weftDiffuse: '#aaa599', warpSpecular: '#3e4a66', weftSpecular: '#6a6a6a',
     noiseAmount: 0.35,
   }),
   satin5: preset({
