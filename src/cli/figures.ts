@@ -118,6 +118,9 @@ export const DRAPE_30CM: CameraPoseJson = { position: [0.048, 0.689, 0.542], tar
 /** The whole pair from the front, 1.9 m away (the jeans' far pose brought in until the pair fills a portrait frame: the seed's Figs. 13, 14). */
 export const JEANS_FULL: CameraPoseJson = { position: [0.57, 0.68, 1.81], target: [0, 0.53, 0] };
 
+/** Down into the waist from the front, 50 cm away: the back waistband's inside shows the cloth's back (white weft). */
+export const JEANS_WAIST: CameraPoseJson = { position: [0.1, 1.1, 0.42], target: [0, 0.95, -0.05] };
+
 const KANG = 'KANG 2010 (SEED)';
 const NO_LOD = 'KANG 2010, NO LOD (SEED)';
 const WITH_LOD = 'WITH LOD (SEED EQ. 5)';
@@ -178,7 +181,7 @@ const JOBS: Record<string, Job> = {
     scene: 'jeans',
     shape: 'portrait',
     wash: true,
-    shots: { near: shot('', cameraPoses.jeans.near), full: shot('', JEANS_FULL) },
+    shots: { near: shot('', cameraPoses.jeans.near), full: shot('', JEANS_FULL), waist: shot('WAIST, INSIDE', JEANS_WAIST) },
     variants: {
       full: { label: SEED_FULL, fabric: presets.denim, aaMode: 'lod+prefilter' },
       fullAo: { label: 'SEED + SSAO', fabric: presets.denim, aaMode: 'lod+prefilter', ssao: true },
@@ -279,9 +282,9 @@ export const FIGURES: readonly FigureSpec[] = [
   {
     number: 12,
     file: 'fig12-jeans-close.png',
-    title: 'FIG. 12  WASHED JEANS CLOSE UP',
+    title: 'FIG. 12  WASHED JEANS CLOSE UP, AND INSIDE THE WAIST (THE BACK OF THE DENIM)',
     columns: 2,
-    panels: panels('jeans', [['full', 'near'], ['analytic', 'near']]),
+    panels: panels('jeans', [['full', 'near'], ['analytic', 'near'], ['full', 'waist'], ['analytic', 'waist']]),
   },
   {
     number: 13,
