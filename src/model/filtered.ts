@@ -8,7 +8,7 @@
 //    table of the pattern) or by its variance added to the lobe (LEAN / Toksvig-style widening).
 //
 // The footprint is the pixel's uv derivatives, as GLSL's dFdx(uv) and dFdy(uv) give them.
-import { D_AshikhminShirley, Fd_AshikhminShirley } from './brdf.ts';
+import { D_AshikhminShirley, F_Schlick, Fd_AshikhminShirley } from './brdf.ts';
 import { evaluateFabric, prepareFabric, shadeYarn, shadeYarnD, yarnColors, yarnFrame, yarnNormal, type FabricQuery, type PreparedFabric } from './fabric.ts';
 import type { FabricParams } from './params.ts';
 import { weaveLookup, type WeaveTable } from './weave.ts';
@@ -163,6 +163,25 @@ export function buildWeaveSat(table: WeaveTable): Uint32Array {
     }
   }
   return sat;
+}
+
+/**
+ * The summed-area table as the shader reads it, an RGBA32UI texture of W x (2 H + 1) texels laid
+ * out for weaveIntegral's corners, so that one corner costs two texel fetches instead of nine:
+ * texel (i, j) of the first H rows holds S(i, j), S(i + 1, j), S(i, j + 1), S(i + 1, j + 1); of
+ * the next H rows, S(W, j), S(W, j + 1), S(i, H), S(i + 1, H); texel (0, 2 H) holds S(W, H).
+ */
+export function packWeaveSat(sat: Uint32Array, W: number, H: number): Uint32Array {
+  const S = (i: number, j: number) => sat[j * (W + 1) + i];
+  const out = new Uint32Array(W * (2 * H + 1) * 4);
+  for (let j = 0; j < H; j++) {
+    for (let i = 0; i < W; i++) {
+      out.set([S(i, j), S(i + 1, j), S(i, j + 1), S(i + 1, j + 1)], (j * W + i) * 4);
+      out.set([S(W, j), S(W, j + 1), S(i, H), S(i + 1, H)], ((H + j) * W + i) * 4);
+    }
+  }
+  out[2 * H * W * 4] = S(W, H);
+  return out;
 }
 
 /** Integral of the warp indicator over [0, x] x [0, y] (cells, x, y >= 0) of the periodic pattern. */
@@ -380,6 +399,76 @@ export interface FilteredPixel {
    * Weights sum to 1.
    */
   yarns: FilteredYarn[];
+  /** The entries' lobes (entryLobes), in order: what the lights shade. */
+  lobes: FilteredLobe[];
+}
+
+/**
+ * One distribution of normals of one entry, as the lights shade it (shadeLobe): an entry's flat
+ * part, or its crimp ramps. Everything that does not depend on the light is computed here, once
+ * per pixel: the normal, the spreads' half-widths, the entry's weight, its share of the lobe and
+ * the occlusion folded into the colours.
+ */
+export interface FilteredLobe {
+  warpUp: boolean;
+  /** Mean slope of the lobe's normals (cloth frame x, y) and that normal. */
+  slope: [number, number];
+  N: Vec3;
+  /** Half-widths of the uniform spreads, sqrt(3 variance): along the yarn (specular), along it for the diffuse, across it. */
+  hAlong: number;
+  hDiffuse: number;
+  hAcross: number;
+  nu: number;
+  nv: number;
+  /**
+   * Whether the lobe carries a share of the entry's diffuse (a symmetric mixture's ramp lobe does
+   * not: its flat lobe takes the whole diffuse). The shader keeps the diffuse lobes in a list of
+   * their own and shades only those.
+   */
+  diffuse: boolean;
+  /** Diffuse colour times the entry's weight and the lobe's share of the diffuse. */
+  kd: Vec3;
+  /** Specular colour times the weight, the lobe's share and the occlusion. */
+  ks: Vec3;
+}
+
+/**
+ * An entry's lobes: its flat part (share 1 - rampShare) and its crimp ramps (rampShare, their
+ * normals tilted by rampSlope along the yarn). The specular is shaded apart for each (the
+ * highlight is where the mixture matters: one spread of the two's variance made a satin's sheen
+ * 50-77 % too bright); the diffuse, smooth in the normal, takes a symmetric mixture's overall
+ * spread once, on the first lobe (one mean), and an asymmetric one's per lobe.
+ */
+export function entryLobes(y: FilteredYarn, exponents: readonly [number, number]): FilteredLobe[] {
+  const out: FilteredLobe[] = [];
+  if (!(y.weight > 0)) return out;
+  const r = y.rampShare;
+  const symmetric = y.rampSlope === 0;
+  const hMix = Math.sqrt(3 * ((1 - r) * y.varAlong + r * y.varRamp));
+  const hAcross = Math.sqrt(3 * y.varAcross);
+  const scale = (c: Vec3, k: number): Vec3 => [c[0] * k, c[1] * k, c[2] * k];
+  if (r < 1) {
+    const hAlong = Math.sqrt(3 * y.varAlong);
+    out.push({
+      warpUp: y.warpUp, slope: y.slope, N: y.N, hAlong, hDiffuse: symmetric ? hMix : hAlong, hAcross, nu: y.nu, nv: y.nv,
+      diffuse: true,
+      kd: scale(y.kd, y.weight * (symmetric ? 1 : 1 - r)),
+      ks: scale(y.ks, y.weight * (1 - r) * y.occlusion),
+    });
+  }
+  if (r > 0) {
+    // The ramps' normals: the along component shifted by rampSlope.
+    const slope: [number, number] = y.warpUp ? [y.slope[0], y.slope[1] + y.rampSlope] : [y.slope[0] + y.rampSlope, y.slope[1]];
+    const hAlong = Math.sqrt(3 * y.varRamp);
+    out.push({
+      warpUp: y.warpUp, slope, N: perturbedNormal(slope[0], slope[1]), hAlong, hDiffuse: symmetric ? hMix : hAlong, hAcross,
+      nu: widenExponent(exponents[0], y.varRamp), nv: y.nv,
+      diffuse: !symmetric || r >= 1,
+      kd: scale(y.kd, y.weight * (symmetric ? (r < 1 ? 0 : 1) : r)),
+      ks: scale(y.ks, y.weight * r * y.occlusion),
+    });
+  }
+  return out;
 }
 
 /**
@@ -576,6 +665,7 @@ export function filteredPixel(params: FabricParams, uv: readonly [number, number
 
   // Yarn level: a box of at most one cell a side overlaps at most 2 x 2 cells; each is shaded
   // with its detail filtered over its part of the box, weighted by that part's area (exact).
+  // (The GLSL loops over the cols x rows cells that the box overlaps, as here.)
   const yarns: FilteredYarn[] = [];
   if (betaLong < 1) {
     const U0 = U - 0.5 * bu;
@@ -583,21 +673,26 @@ export function filteredPixel(params: FabricParams, uv: readonly [number, number
     const i0 = Math.floor(U0);
     const j0 = Math.floor(V0);
     const level = 1 - betaLong;
-    for (let dj = 0; dj < 2; dj++) {
-      for (let di = 0; di < 2; di++) {
+    const sized = bu > 0 && bv > 0;
+    const cols = U0 + bu > i0 + 1 ? 2 : 1;
+    const rows = V0 + bv > j0 + 1 ? 2 : 1;
+    if (!sized) {
+      // A footprint of zero size sits in one cell with weight one.
+      yarns.push(filteredYarn(f, uv, 0, 0, level));
+    } else {
+      for (let k = 0; k < cols * rows; k++) {
+        const di = k % cols;
+        const dj = Math.floor(k / cols);
         const ulo = Math.max(U0, i0 + di);
         const uhi = Math.min(U0 + bu, i0 + di + 1);
         const vlo = Math.max(V0, j0 + dj);
         const vhi = Math.min(V0 + bv, j0 + dj + 1);
-        const ou = uhi - ulo;
-        const ov = vhi - vlo;
+        const ou = Math.max(uhi - ulo, 0);
+        const ov = Math.max(vhi - vlo, 0);
         if (ou <= 0 || ov <= 0) continue;
-        // A footprint of zero size sits in one cell with weight one.
-        const weight = bu > 0 && bv > 0 ? (ou * ov) / (bu * bv) : 1;
-        yarns.push(filteredYarn(f, [(0.5 * (ulo + uhi)) / tpu[0], (0.5 * (vlo + vhi)) / tpu[1]], ou, ov, level * weight));
+        yarns.push(filteredYarn(f, [(0.5 * (ulo + uhi)) / tpu[0], (0.5 * (vlo + vhi)) / tpu[1]], ou, ov, (level * (ou * ov)) / (bu * bv)));
       }
     }
-    if (yarns.length === 0) yarns.push(filteredYarn(f, uv, 0, 0, level));
   }
   // Strip level.
   const stripWeight = betaLong * (1 - betaShort);
@@ -615,7 +710,8 @@ export function filteredPixel(params: FabricParams, uv: readonly [number, number
     if (warpCoverage > 0) yarns.push(stripYarn(f, true, false, 0, 0, warpBrightness, beta * warpCoverage));
     if (warpCoverage < 1) yarns.push(stripYarn(f, false, false, 0, 0, weftBrightness, beta * (1 - warpCoverage)));
   }
-  return { beta, exponents: [p.exponentAlong, p.exponentAcross], yarns };
+  const exponents: [number, number] = [p.exponentAlong, p.exponentAcross];
+  return { beta, exponents, yarns, lobes: yarns.flatMap((y) => entryLobes(y, exponents)) };
 }
 
 /**
@@ -629,8 +725,13 @@ export function meanOcclusion(zMean: number, variance: number): number {
 
 /** erfc(x) for x >= 0 by Abramowitz and Stegun 7.1.26 (absolute error below 1.5e-7), as the GLSL twin computes it. */
 export function erfcApprox(x: number): number {
+  return erfcPoly(x) * Math.exp(-x * x);
+}
+
+/** erfc(x) exp(x^2) for x >= 0: 7.1.26's polynomial, its exponential left to the caller, who shares it. */
+export function erfcPoly(x: number): number {
   const t = 1 / (1 + 0.3275911 * x);
-  return ((((1.061405429 * t - 1.453152027) * t + 1.421413741) * t - 0.284496736) * t + 0.254829592) * t * Math.exp(-x * x);
+  return ((((1.061405429 * t - 1.453152027) * t + 1.421413741) * t - 0.284496736) * t + 0.254829592) * t;
 }
 
 /**
@@ -638,11 +739,28 @@ export function erfcApprox(x: number): number {
  * of a difference of two values near 1 when both are far out on one side (float32 on the GPU).
  */
 export function normalMass(a: number, b: number): number {
-  const k = Math.SQRT1_2;
-  if (a >= 0) return 0.5 * (erfcApprox(a * k) - erfcApprox(b * k));
-  if (b <= 0) return 0.5 * (erfcApprox(-b * k) - erfcApprox(-a * k));
-  return 1 - 0.5 * (erfcApprox(-a * k) + erfcApprox(b * k));
+  return normalMassExp(a, b, Math.exp(-0.5 * a * a), Math.exp(-0.5 * b * b));
 }
+
+/**
+ * normalMass given ea = exp(-a^2 / 2) and eb = exp(-b^2 / 2) (uniformLobe needs them too): the
+ * three cases take erfc at |a| and |b| alike, so two erfc serve all three, and a shader computes
+ * no branch's erfc that it does not use.
+ */
+export function normalMassExp(a: number, b: number, ea: number, eb: number): number {
+  const k = Math.SQRT1_2;
+  const Ea = erfcPoly(Math.abs(a) * k) * ea;
+  const Eb = erfcPoly(Math.abs(b) * k) * eb;
+  if (a >= 0) return 0.5 * (Ea - Eb);
+  if (b <= 0) return 0.5 * (Eb - Ea);
+  return 1 - 0.5 * (Ea + Eb);
+}
+
+/**
+ * At most this many lobes in a pixel: 4 yarn-level cells of one lobe each, and 2 strips and the
+ * cell level's box with two entries of up to two lobes (flat part and crimp ramps) each.
+ */
+export const MAX_FILTERED_LOBES = 16;
 
 /** Upper bound of uniformLobe's ratio (reached on the shoulders of a wide spread, about 1.6). */
 export const MAX_LOBE_RATIO = 4;
@@ -668,11 +786,14 @@ export function uniformLobe(x: number, sigma2: number, h: number): [ratio: numbe
   const sigma = Math.sqrt(sigma2);
   const a = (-h - x) / sigma;
   const b = (h - x) / sigma;
-  const Z = normalMass(a, b);
+  // Three exponentials: erfc's two, shared with the offset, and the widened Gaussian's.
+  const ea = Math.exp(-0.5 * a * a);
+  const eb = Math.exp(-0.5 * b * b);
+  const Z = normalMassExp(a, b, ea, eb);
   const w = sigma2 + (h * h) / 3;
   const g = Math.exp((-0.5 * x * x) / w) / Math.sqrt(2 * Math.PI * w);
   const ratio = Math.min(Z / (2 * h) / Math.max(g, 1e-30), MAX_LOBE_RATIO);
-  const offset = Z > 1e-9 ? x + (sigma * (Math.exp(-0.5 * a * a) - Math.exp(-0.5 * b * b))) / (Math.sqrt(2 * Math.PI) * Z) : x;
+  const offset = Z > 1e-9 ? x + (sigma * (ea - eb)) / (Math.sqrt(2 * Math.PI) * Z) : x;
   return [ratio, Math.min(Math.max(offset, -h), h)];
 }
 
@@ -720,30 +841,19 @@ export function diffuseValue(warpUp: boolean, t: number, along: number, wi: read
 }
 
 /**
- * Whether every normal of the spread sees both wi and wo, by a bound: with |x| <= X and |y| <= Y,
- * N.w >= z_min w_z - X |w_x| - Y |w_y|, z_min = sqrt(1 - X^2 - Y^2). True for most pixels; then
- * the horizon clips are skipped.
+ * One path for every spread, the clipped one (where nothing clips it is plain Gauss-Legendre; an
+ * earlier test for that case saved nothing in a shader, which runs both sides of a branch its
+ * lanes disagree on). h = 0 takes the value at m (the rule's limit: share 2 of the empty range).
  */
-export function spreadSeesBoth(warpUp: boolean, mA: number, hA: number, mX: number, hX: number, wi: readonly number[], wo: readonly number[]): boolean {
-  const A = Math.abs(mA) + hA;
-  const X = Math.abs(mX) + hX;
-  const bx = warpUp ? X : A;
-  const by = warpUp ? A : X;
-  const r2 = bx * bx + by * by;
-  if (r2 >= 1) return false;
-  const zMin = Math.sqrt(1 - r2);
-  return zMin * wi[2] - bx * Math.abs(wi[0]) - by * Math.abs(wi[1]) > 0 && zMin * wo[2] - bx * Math.abs(wo[0]) - by * Math.abs(wo[1]) > 0;
-}
-
 export function diffuseAcross(warpUp: boolean, along: number, m: number, h: number, wi: readonly number[], wo: readonly number[], F0: number): number {
   const value = (t: number): number => diffuseValue(warpUp, t, along, wi, wo, F0);
-  if (h <= 0) return value(m);
   const range = clipToHorizon(warpUp, true, along, m, h, wi, wo);
   if (!range) return 0;
   const [t0, t1] = range;
   const c = 0.5 * (t0 + t1);
   const r = (0.5 * (t1 - t0)) / Math.sqrt(3);
-  return (0.25 * (value(c - r) + value(c + r)) * (t1 - t0)) / h;
+  const share = h > 0 ? (t1 - t0) / h : 2;
+  return 0.25 * (value(c - r) + value(c + r)) * share;
 }
 
 /**
@@ -752,91 +862,76 @@ export function diffuseAcross(warpUp: boolean, along: number, m: number, h: numb
  * the crimp tilts normals along the yarn about as far as the yarn curvature does across it.
  */
 export function diffuseSpread(warpUp: boolean, mA: number, hA: number, mX: number, hX: number, wi: readonly number[], wo: readonly number[], F0: number): number {
-  if (spreadSeesBoth(warpUp, mA, hA, mX, hX, wi, wo)) {
-    // Nothing to clip: plain 2 x 2 Gauss-Legendre, which is what the clipped rule reduces to.
-    const rA = hA / Math.sqrt(3);
-    const rX = hX / Math.sqrt(3);
-    let sum = 0;
-    for (const a of [mA - rA, mA + rA]) for (const x of [mX - rX, mX + rX]) sum += diffuseValue(warpUp, x, a, wi, wo, F0);
-    return 0.25 * sum;
-  }
-  if (hA <= 0) return diffuseAcross(warpUp, mA, mX, hX, wi, wo, F0);
   const range = clipToHorizon(warpUp, false, mX, mA, hA, wi, wo);
   if (!range) return 0;
   const [t0, t1] = range;
   const c = 0.5 * (t0 + t1);
   const r = (0.5 * (t1 - t0)) / Math.sqrt(3);
-  return (0.25 * (diffuseAcross(warpUp, c - r, mX, hX, wi, wo, F0) + diffuseAcross(warpUp, c + r, mX, hX, wi, wo, F0)) * (t1 - t0)) / hA;
+  const share = hA > 0 ? (t1 - t0) / hA : 2;
+  return 0.25 * (diffuseAcross(warpUp, c - r, mX, hX, wi, wo, F0) + diffuseAcross(warpUp, c + r, mX, hX, wi, wo, F0)) * share;
 }
 
 /**
- * The specular of a yarn type (white, cosine included) averaged over a distribution of normals
- * with mean components `slope` (cloth frame x, y) spread uniformly with the given variances along
- * and across the yarn (half-widths sqrt(3 variance)): the distribution D at the mean normal with
- * exponents widened by the variances (nu, nv) and reshaped by uniformLobe; the rest of the BRDF
- * (Fresnel, the A&S denominator, the cosine) at the normal the lobe's light comes from (at a
- * grazing view the mean normal's small N.V would overstate it by 40 %).
+ * The specular of one lobe (white, cosine included) averaged over a distribution of normals with
+ * mean N spread uniformly by half-widths hAlong and hAcross along and across the yarn: the
+ * distribution D at the mean normal with exponents widened by the variances (nu, nv) and reshaped
+ * by uniformLobe (sigma2: the lobe's own variances, 1 / exponent); the rest of the BRDF (the A&S
+ * denominator's max(N.L, N.V), the cosine) at the normal the lobe's light comes from (at a
+ * grazing view the mean normal's small N.V would overstate it by 40 %). What depends on the light
+ * alone, Fresnel over 4 H.L, is the caller's (shadeFilteredPixel), as is the occlusion (the lobe's ks).
  */
 export function specularFiltered(
-  warpUp: boolean, slope: readonly [number, number], varAlong: number, varAcross: number,
-  wi: readonly number[], wo: readonly number[], nu: number, nv: number, F0: number,
-  occlusion: number, exponentAlong: number, exponentAcross: number,
+  warpUp: boolean, N: Vec3, H: Vec3, hAlong: number, hAcross: number, nu: number, nv: number,
+  sigma2: readonly [number, number], wi: readonly number[], wo: readonly number[],
 ): number {
-  const N = perturbedNormal(slope[0], slope[1]);
-  const H = normalize([wi[0] + wo[0], wi[1] + wo[1], wi[2] + wo[2]]);
   const NoH = dot(N, H);
   if (NoH <= 0) return 0;
   const { T, B } = yarnFrame(warpUp, N);
   const HoT = dot(H, T);
   const HoB = dot(H, B);
-  const [rT, oT] = uniformLobe(HoT / NoH, 1 / exponentAlong, Math.sqrt(3 * varAlong));
-  const [rB, oB] = uniformLobe(HoB / NoH, 1 / exponentAcross, Math.sqrt(3 * varAcross));
+  const [rT, oT] = uniformLobe(HoT / NoH, sigma2[0], hAlong);
+  const [rB, oB] = uniformLobe(HoB / NoH, sigma2[1], hAcross);
   const D = D_AshikhminShirley(NoH, HoT, HoB, nu, nv) * rT * rB;
   const Nh = normalize([N[0] + oT * T[0] + oB * B[0], N[1] + oT * T[1] + oB * B[1], N[2] + oT * T[2] + oB * B[2]]);
-  return shadeYarnD(Nh, wi, wo, D, F0, [0, 0, 0], [1, 1, 1], occlusion)[0] * Math.max(dot(Nh, wi), 0);
+  const NoL = dot(Nh, wi);
+  const NoV = dot(Nh, wo);
+  return NoL > 0 && NoV > 0 ? (D / Math.max(NoL, NoV)) * NoL : 0;
 }
 
 /**
  * The diffuse of a yarn type (white, cosine included) over the same spread: 2 x 2-point
- * Gauss-Legendre, clipped to the horizon where needed (diffuseSpread). This also counts the
- * normals that tilt away from the light or the viewer, which a flat normal would not.
+ * Gauss-Legendre, clipped to the horizon (diffuseSpread). This also counts the normals that tilt
+ * away from the light or the viewer, which a flat normal would not.
  */
 export function diffuseFiltered(
-  warpUp: boolean, slope: readonly [number, number], varAlong: number, varAcross: number,
+  warpUp: boolean, slope: readonly [number, number], hAlong: number, hAcross: number,
   wi: readonly number[], wo: readonly number[], F0: number,
 ): number {
   const mA = warpUp ? slope[1] : slope[0];
   const mX = warpUp ? slope[0] : slope[1];
-  return diffuseSpread(warpUp, mA, Math.sqrt(3 * varAlong), mX, Math.sqrt(3 * varAcross), wi, wo, F0);
+  return diffuseSpread(warpUp, mA, hAlong, mX, hAcross, wi, wo, F0);
 }
 
-/**
- * One entry of the filtered pixel. The specular of its flat float parts and of its crimp ramps is
- * shaded apart and mixed (the highlight is where the mixture matters: one spread of the two's
- * variance made a satin's sheen 50-77 % too bright); the diffuse, smooth in the normal, takes the
- * mixture's overall spread once.
- */
-export function shadeEntry(y: FilteredYarn, exponents: readonly [number, number], F0: number, wi: readonly number[], wo: readonly number[]): Vec3 {
-  if (wi[2] <= 0 || wo[2] <= 0) return [0, 0, 0];
-  const [eA, eX] = exponents;
-  const r = y.rampShare;
-  let spec = 0;
-  if (r < 1) spec += (1 - r) * specularFiltered(y.warpUp, y.slope, y.varAlong, y.varAcross, wi, wo, y.nu, y.nv, F0, y.occlusion, eA, eX);
-  // The ramps' normals: the along component shifted by rampSlope.
-  const rs: [number, number] = y.warpUp ? [y.slope[0], y.slope[1] + y.rampSlope] : [y.slope[0] + y.rampSlope, y.slope[1]];
-  if (r > 0) spec += r * specularFiltered(y.warpUp, rs, y.varRamp, y.varAcross, wi, wo, widenExponent(eA, y.varRamp), y.nv, F0, y.occlusion, eA, eX);
-  // A symmetric mixture has one mean: its overall spread serves the smooth diffuse.
-  const diff = y.rampSlope === 0
-    ? diffuseFiltered(y.warpUp, y.slope, (1 - r) * y.varAlong + r * y.varRamp, y.varAcross, wi, wo, F0)
-    : (1 - r) * diffuseFiltered(y.warpUp, y.slope, y.varAlong, y.varAcross, wi, wo, F0) + r * diffuseFiltered(y.warpUp, rs, y.varRamp, y.varAcross, wi, wo, F0);
-  return [y.kd[0] * diff + y.ks[0] * spec, y.kd[1] * diff + y.ks[1] * spec, y.kd[2] * diff + y.ks[2] * spec];
+/** One lobe under one light; specScale = F_Schlick(F0, H.L) / (4 H.L), the light's share of the specular. */
+export function shadeLobe(
+  l: FilteredLobe, H: Vec3, sigma2: readonly [number, number], specScale: number, F0: number, wi: readonly number[], wo: readonly number[],
+): Vec3 {
+  const spec = specularFiltered(l.warpUp, l.N, H, l.hAlong, l.hAcross, l.nu, l.nv, sigma2, wi, wo) * specScale;
+  const diff = l.diffuse ? diffuseFiltered(l.warpUp, l.slope, l.hDiffuse, l.hAcross, wi, wo, F0) : 0;
+  return [l.kd[0] * diff + l.ks[0] * spec, l.kd[1] * diff + l.ks[1] * spec, l.kd[2] * diff + l.ks[2] * spec];
 }
 
 export function shadeFilteredPixel(fp: FilteredPixel, F0: number, wi: readonly number[], wo: readonly number[]): Vec3 {
   const out: Vec3 = [0, 0, 0];
-  for (const y of fp.yarns) {
-    const r = shadeEntry(y, fp.exponents, F0, wi, wo);
-    out[0] += r[0] * y.weight; out[1] += r[1] * y.weight; out[2] += r[2] * y.weight;
+  if (wi[2] <= 0 || wo[2] <= 0) return out;
+  // What every lobe shares under this light.
+  const H = normalize([wi[0] + wo[0], wi[1] + wo[1], wi[2] + wo[2]]);
+  const HoL = dot(H, wi);
+  const specScale = F_Schlick(F0, HoL) / (4 * Math.max(HoL, 1e-6));
+  const sigma2: [number, number] = [1 / fp.exponents[0], 1 / fp.exponents[1]];
+  for (const l of fp.lobes) {
+    const r = shadeLobe(l, H, sigma2, specScale, F0, wi, wo);
+    out[0] += r[0]; out[1] += r[1]; out[2] += r[2];
   }
   return out;
 }

@@ -1,9 +1,11 @@
 // GLSL twin of src/model/filtered.ts: the seed's LOD (eq. 5), its Algorithm 1, and Weft's
 // analytic footprint prefilter. Same names and argument order; the pattern's summed-area table is
-// an R32UI texture of (W + 1) x (H + 1) counts. Constants come from the TypeScript.
+// an RGBA32UI texture packed for the integral's corners (packWeaveSat). Constants come from the
+// TypeScript.
 import {
   CELL_LEVEL_END,
   CELL_LEVEL_START,
+  MAX_FILTERED_LOBES,
   MAX_LOBE_RATIO,
   LOD_TEXELS_PER_CELL,
   NOISE_PREFIX_WIDTH,
@@ -107,11 +109,9 @@ vec2 boxSawtooth(float t, float w) {
   return vec2(mean, max(meanSq - mean * mean, 0.0));
 }
 
-float weaveSatAt(highp usampler2D sat, int i, int j) {
-  return float(texelFetch(sat, ivec2(i, j), 0).x);
-}
-
-float weaveIntegral(highp usampler2D sat, float W, float H, float x, float y) {
+// The summed-area table comes packed (packWeaveSat): two texel fetches a corner, and S(W, H),
+// which every corner of a box shares, fetched once by warpCoverageInBox.
+float weaveIntegral(highp usampler2D sat, float W, float H, float total, float x, float y) {
   int Wi = int(W);
   int Hi = int(H);
   float qx = floor(x / W);
@@ -122,18 +122,12 @@ float weaveIntegral(highp usampler2D sat, float W, float H, float x, float y) {
   int j = min(int(floor(ry)), Hi - 1);
   float a = rx - float(i);
   float b = ry - float(j);
-  float s00 = weaveSatAt(sat, i, j);
-  float s10 = weaveSatAt(sat, i + 1, j);
-  float s01 = weaveSatAt(sat, i, j + 1);
-  float s11 = weaveSatAt(sat, i + 1, j + 1);
-  float inner = s00 + a * (s10 - s00) + b * (s01 - s00) + a * b * (s11 - s10 - s01 + s00);
-  float sW0 = weaveSatAt(sat, Wi, j);
-  float sW1 = weaveSatAt(sat, Wi, j + 1);
-  float s0H = weaveSatAt(sat, i, Hi);
-  float s1H = weaveSatAt(sat, i + 1, Hi);
-  float fullCols = sW0 + b * (sW1 - sW0);
-  float fullRows = s0H + a * (s1H - s0H);
-  return qx * qy * weaveSatAt(sat, Wi, Hi) + qx * fullCols + qy * fullRows + inner;
+  vec4 s = vec4(texelFetch(sat, ivec2(i, j), 0));
+  vec4 e = vec4(texelFetch(sat, ivec2(i, Hi + j), 0));
+  float inner = s.x + a * (s.y - s.x) + b * (s.z - s.x) + a * b * (s.w - s.y - s.z + s.x);
+  float fullCols = e.x + b * (e.y - e.x);
+  float fullRows = e.z + a * (e.w - e.z);
+  return qx * qy * total + qx * fullCols + qy * fullRows + inner;
 }
 
 float warpCoverageInBox(highp usampler2D sat, float W, float H, float u0, float v0, float u1, float v1) {
@@ -143,8 +137,9 @@ float warpCoverageInBox(highp usampler2D sat, float W, float H, float u0, float 
   float y0 = v0 - H * floor(v0 / H);
   float x1 = x0 + du;
   float y1 = y0 + dv;
-  float c = (weaveIntegral(sat, W, H, x1, y1) - weaveIntegral(sat, W, H, x0, y1)
-           - weaveIntegral(sat, W, H, x1, y0) + weaveIntegral(sat, W, H, x0, y0)) / (du * dv);
+  float total = float(texelFetch(sat, ivec2(0, 2 * int(H)), 0).x);
+  float c = (weaveIntegral(sat, W, H, total, x1, y1) - weaveIntegral(sat, W, H, total, x0, y1)
+           - weaveIntegral(sat, W, H, total, x1, y0) + weaveIntegral(sat, W, H, total, x0, y0)) / (du * dv);
   return clamp(c, 0.0, 1.0);
 }
 
@@ -193,25 +188,95 @@ struct FilteredYarn {
   float occlusion;
 };
 
+// One distribution of normals of an entry for the specular (its flat part or its crimp ramps),
+// and one for the diffuse, with everything that does not depend on the light (entryLobes).
+struct FilteredLobe {
+  bool warpUp;
+  vec3 N;
+  float hAlong;
+  float hAcross;
+  float nu;
+  float nv;
+  vec3 ks;
+};
 
-#define MAX_FILTERED_YARNS 10
+struct FilteredDiffuse {
+  bool warpUp;
+  vec2 slope;
+  float hAlong;
+  float hAcross;
+  vec3 kd;
+};
+
+#define MAX_FILTERED_LOBES ${MAX_FILTERED_LOBES}
 
 struct FilteredPixel {
   vec2 exponents;
-  FilteredYarn yarns[MAX_FILTERED_YARNS];
-  int yarnCount;
+  FilteredLobe lobes[MAX_FILTERED_LOBES];
+  int lobeCount;
+  FilteredDiffuse diffuse[MAX_FILTERED_LOBES];
+  int diffuseCount;
+  vec3 meanN;
+  vec3 meanKd;
+  vec3 meanKs;
+  float meanOcclusion;
 };
 
 // The pixel being shaded: one global, filled by filteredPixel() and read by shadeFilteredPixel()
 // and filteredMeans(). (The TypeScript returns and passes the object; GLSL would copy the whole
 // array in and out of every call that took it as a value or inout parameter, which made the
-// shader several times slower on SwiftShader.)
+// shader several times slower on SwiftShader.) It holds the entries' lobes, not the entries, the
+// specular and the diffuse ones apart: the light loops then run one specular or one diffuse per
+// iteration, as many iterations as the quad's busiest pixel has lobes (a CPU rasteriser runs a
+// loop while any of its lanes needs it, but every statement of a branch whatever its lanes
+// decide), and a symmetric crimp mixture's second lobe, which has no diffuse, costs no diffuse.
 FilteredPixel filteredPx;
 
+void pushLobe(bool warpUp, vec3 N, float hAlong, float hAcross, float nu, float nv, vec3 ks) {
+  if (filteredPx.lobeCount < MAX_FILTERED_LOBES) {
+    int k = filteredPx.lobeCount;
+    filteredPx.lobes[k].warpUp = warpUp;
+    filteredPx.lobes[k].N = N;
+    filteredPx.lobes[k].hAlong = hAlong;
+    filteredPx.lobes[k].hAcross = hAcross;
+    filteredPx.lobes[k].nu = nu;
+    filteredPx.lobes[k].nv = nv;
+    filteredPx.lobes[k].ks = ks;
+    filteredPx.lobeCount++;
+  }
+}
+
+void pushDiffuse(bool warpUp, vec2 slope, float hAlong, float hAcross, vec3 kd) {
+  if (filteredPx.diffuseCount < MAX_FILTERED_LOBES) {
+    int k = filteredPx.diffuseCount;
+    filteredPx.diffuse[k].warpUp = warpUp;
+    filteredPx.diffuse[k].slope = slope;
+    filteredPx.diffuse[k].hAlong = hAlong;
+    filteredPx.diffuse[k].hAcross = hAcross;
+    filteredPx.diffuse[k].kd = kd;
+    filteredPx.diffuseCount++;
+  }
+}
+
+// The entry's lobes (entryLobes): the weights, the shares and the occlusion folded into the
+// colours, the half-widths of the spreads taken, once per pixel.
 void takeEntry(FilteredYarn y) {
-  if (y.weight > 0.0 && filteredPx.yarnCount < MAX_FILTERED_YARNS) {
-    filteredPx.yarns[filteredPx.yarnCount] = y;
-    filteredPx.yarnCount++;
+  if (y.weight > 0.0) {
+    filteredPx.meanN += y.weight * y.N;
+    filteredPx.meanKd += y.weight * y.kd;
+    filteredPx.meanKs += y.weight * y.ks;
+    filteredPx.meanOcclusion += y.weight * y.occlusion;
+    float r = y.rampShare;
+    bool symmetric = y.rampSlope == 0.0;
+    float hFlat = sqrt(3.0 * y.varAlong);
+    float hRamp = sqrt(3.0 * y.varRamp);
+    float hMix = sqrt(3.0 * ((1.0 - r) * y.varAlong + r * y.varRamp));
+    float hAcross = sqrt(3.0 * y.varAcross);
+    vec2 rs = y.warpUp ? vec2(y.slope.x, y.slope.y + y.rampSlope) : vec2(y.slope.x + y.rampSlope, y.slope.y);
+    if (r < 1.0) pushLobe(y.warpUp, y.N, hFlat, hAcross, y.nu, y.nv, y.ks * (y.weight * (1.0 - r) * y.occlusion));
+    if (r > 0.0) pushLobe(y.warpUp, perturbedNormal(rs.x, rs.y), hRamp, hAcross, widenExponent(filteredPx.exponents.x, y.varRamp), y.nv, y.ks * (y.weight * r * y.occlusion));
+    if (symmetric || r < 1.0) pushDiffuse(y.warpUp, y.slope, symmetric ? hMix : hFlat, hAcross, y.kd * (y.weight * (symmetric ? 1.0 : 1.0 - r)));
+    if (!symmetric && r > 0.0) pushDiffuse(y.warpUp, rs, hRamp, hAcross, y.kd * (y.weight * r));
   }
 }
 
@@ -301,43 +366,22 @@ FilteredYarn stripYarn(FabricParams p, bool warpUp, bool resolved, float acrossL
   return o;
 }
 
-// Entry e of the strip level (strip e / 2; e even: the yarn running along it, odd: the yarns
-// crossing it), weight 0 where absent. coverage is the strip's warp coverage.
-FilteredYarn stripEntry(FabricParams p, highp sampler2D noiseSums, highp sampler2D crimpEnds, ivec2 size,
-                        vec4 box, bool shortIsU, float weight, float a, float b, float lo, float hi, float coverage, bool own) {
-  FilteredYarn y;
-  y.weight = 0.0;
-  if (b <= a) return y;
-  float w = weight * (hi > lo ? (b - a) / (hi - lo) : 1.0);
-  bool resolvedWarp = shortIsU;
-  float line = floor(0.5 * (a + b));
-  float ownShare = resolvedWarp ? coverage : 1.0 - coverage;
-  if (own) {
-    if (ownShare <= 0.0) return y;
-    return stripYarn(p, resolvedWarp, true, a, b, yarnBrightness(p.noiseAmount, int(line), resolvedWarp), w * ownShare, vec3(-1.0));
-  }
-  if (ownShare >= 1.0) return y;
-  float other = shortIsU
-    ? boxYarnBrightness(noiseSums, p.noiseAmount, box.y, box.w, false)
-    : boxYarnBrightness(noiseSums, p.noiseAmount, box.x, box.z, true);
-  vec3 ramp = stripRamp(p, crimpEnds, size, !resolvedWarp, int(line), a - line, b - line);
-  return stripYarn(p, !resolvedWarp, false, 0.0, 0.0, other, w * (1.0 - ownShare), ramp);
-}
-
-// Cell (i0 + di, j0 + dj) of the yarn level, weight 0 when the box misses it.
-FilteredYarn yarnLevelCell(FabricParams p, highp usampler2D weave, vec2 tpu, float U0, float V0, float bu, float bv,
-                           float di, float dj, float level) {
+// Cell k of the yarn level's (at most) cols x 2 cells under the box; a footprint of zero size
+// sits in one cell with weight one.
+FilteredYarn yarnLevelCell(FabricParams p, highp usampler2D weave, vec2 tpu, vec2 uv, float U0, float V0, float bu, float bv,
+                           int k, int cols, float level) {
+  float di = float(k % cols);
+  float dj = float(k / cols);
+  bool sized = bu > 0.0 && bv > 0.0;
   float ulo = max(U0, floor(U0) + di);
   float uhi = min(U0 + bu, floor(U0) + di + 1.0);
   float vlo = max(V0, floor(V0) + dj);
   float vhi = min(V0 + bv, floor(V0) + dj + 1.0);
-  float ou = uhi - ulo;
-  float ov = vhi - vlo;
-  FilteredYarn y;
-  y.weight = 0.0;
-  if (ou <= 0.0 || ov <= 0.0) return y;
-  float weight = bu > 0.0 && bv > 0.0 ? (ou * ov) / (bu * bv) : 1.0;
-  return filteredYarn(p, weave, vec2(0.5 * (ulo + uhi), 0.5 * (vlo + vhi)) / tpu, ou, ov, level * weight);
+  float ou = max(uhi - ulo, 0.0);
+  float ov = max(vhi - vlo, 0.0);
+  float weight = sized ? (ou * ov) / (bu * bv) : 1.0;
+  vec2 at = sized ? vec2(0.5 * (ulo + uhi), 0.5 * (vlo + vhi)) / tpu : uv;
+  return filteredYarn(p, weave, at, sized ? ou : 0.0, sized ? ov : 0.0, level * weight);
 }
 
 void filteredPixel(FabricParams p, highp usampler2D weave, highp usampler2D sat, highp sampler2D noiseSums, highp sampler2D crimpEnds, vec2 uv, vec2 dUVdx, vec2 dUVdy) {
@@ -350,117 +394,132 @@ void filteredPixel(FabricParams p, highp usampler2D weave, highp usampler2D sat,
   float beta = betaLong * betaShort;
   float stripWeight = betaLong * (1.0 - betaShort);
   filteredPx.exponents = vec2(p.exponentAlong, p.exponentAcross);
-  filteredPx.yarnCount = 0;
+  filteredPx.lobeCount = 0;
+  filteredPx.diffuseCount = 0;
+  filteredPx.meanN = vec3(0.0);
+  filteredPx.meanKd = vec3(0.0);
+  filteredPx.meanKs = vec3(0.0);
+  filteredPx.meanOcclusion = 0.0;
   float U = uv.x * tpu.x;
   float V = uv.y * tpu.y;
   float U0 = U - 0.5 * bu;
   float V0 = V - 0.5 * bv;
   vec4 fp = vec4(U0, V0, U + 0.5 * bu, V + 0.5 * bv);
   ivec2 size = textureSize(weave, 0);
-  // What the strip and cell levels share between their entries: the strips' extents and the
-  // coverages (36 texel fetches each), only where the levels have weight.
+  // Every level is a loop with as many iterations as it has cells, strips or boxes at this pixel,
+  // 0 where it has no weight: a CPU rasteriser's quad runs a loop body as often as its busiest
+  // lane needs (at least once) but both sides of every branch, so a level behind an if would cost
+  // everywhere.
+  // Yarn level: the cells the box overlaps, 1 to 2 x 2.
+  int cols = U0 + bu > floor(U0) + 1.0 ? 2 : 1;
+  int rows = V0 + bv > floor(V0) + 1.0 ? 2 : 1;
+  int cells = betaLong < 1.0 ? (bu > 0.0 && bv > 0.0 ? cols * rows : 1) : 0;
+  for (int k = 0; k < cells; k++) takeEntry(yarnLevelCell(p, weave, tpu, uv, U0, V0, bu, bv, k, cols, 1.0 - betaLong));
+  // Strip and cell levels: boxes 0 and 1 are the strips (the box cut at the cell boundary on its
+  // short axis), the last the whole box; each gives its warp coverage (36 texel fetches) and two
+  // entries: the yarn type resolved along the short axis and the other type.
   bool shortIsU = bu <= bv;
   float lo = shortIsU ? fp.x : fp.y;
   float hi = shortIsU ? fp.z : fp.w;
   float cut = floor(hi);
   bool twoStrips = cut > lo && cut < hi;
-  vec2 stripCoverage = vec2(0.0);
-  if (stripWeight > 0.0) {
-    float b0 = twoStrips ? cut : hi;
-    stripCoverage.x = shortIsU
-      ? warpCoverageInBox(sat, float(size.x), float(size.y), lo, fp.y, b0, fp.w)
-      : warpCoverageInBox(sat, float(size.x), float(size.y), fp.x, lo, fp.z, b0);
-    if (twoStrips) {
-      stripCoverage.y = shortIsU
-        ? warpCoverageInBox(sat, float(size.x), float(size.y), cut, fp.y, hi, fp.w)
-        : warpCoverageInBox(sat, float(size.x), float(size.y), fp.x, cut, fp.z, hi);
-    }
-  }
-  float cellCoverage = 0.0;
-  if (beta > 0.0) cellCoverage = warpCoverageInBox(sat, float(size.x), float(size.y), fp.x, fp.y, fp.z, fp.w);
-  if (betaLong < 1.0) {
-    if (bu > 0.0 && bv > 0.0) {
-      for (int k = 0; k < 4; k++) takeEntry(yarnLevelCell(p, weave, tpu, U0, V0, bu, bv, float(k & 1), float(k >> 1), 1.0 - betaLong));
-    } else {
-      takeEntry(filteredYarn(p, weave, uv, 0.0, 0.0, 1.0 - betaLong));
-    }
-  }
-  if (stripWeight > 0.0) {
-    for (int n = 0; n < 2; n++) {
-      if (n == 1 && !twoStrips) break;
-      float a = n == 0 ? lo : cut;
-      float b = (n == 0 && twoStrips) ? cut : hi;
-      float c = n == 0 ? stripCoverage.x : stripCoverage.y;
-      takeEntry(stripEntry(p, noiseSums, crimpEnds, size, fp, shortIsU, stripWeight, a, b, lo, hi, c, true));
-      takeEntry(stripEntry(p, noiseSums, crimpEnds, size, fp, shortIsU, stripWeight, a, b, lo, hi, c, false));
-    }
-  }
-  if (beta > 0.0) {
-    if (cellCoverage > 0.0) takeEntry(stripYarn(p, true, false, 0.0, 0.0, boxYarnBrightness(noiseSums, p.noiseAmount, fp.x, fp.z, true), beta * cellCoverage, vec3(-1.0)));
-    if (cellCoverage < 1.0) takeEntry(stripYarn(p, false, false, 0.0, 0.0, boxYarnBrightness(noiseSums, p.noiseAmount, fp.y, fp.w, false), beta * (1.0 - cellCoverage), vec3(-1.0)));
+  int strips = stripWeight > 0.0 ? (twoStrips ? 2 : 1) : 0;
+  int boxes = strips + (beta > 0.0 ? 1 : 0);
+  // The noise of the yarns under the footprint: warp ends along u, weft picks along v.
+  float warpBrightness = boxYarnBrightness(noiseSums, p.noiseAmount, fp.x, fp.z, true);
+  float weftBrightness = boxYarnBrightness(noiseSums, p.noiseAmount, fp.y, fp.w, false);
+  for (int n = 0; n < boxes; n++) {
+    bool cell = n == strips;
+    float a = n == 0 ? lo : cut;
+    float b = (n == 0 && twoStrips) ? cut : hi;
+    vec4 bx = cell ? fp : (shortIsU ? vec4(a, fp.y, b, fp.w) : vec4(fp.x, a, fp.z, b));
+    float coverage = warpCoverageInBox(sat, float(size.x), float(size.y), bx.x, bx.y, bx.z, bx.w);
+    float w = cell ? beta : stripWeight * (hi > lo ? (b - a) / (hi - lo) : 1.0);
+    float ownShare = shortIsU ? coverage : 1.0 - coverage;
+    float line = floor(0.5 * (a + b));
+    float own = cell ? (shortIsU ? warpBrightness : weftBrightness) : yarnBrightness(p.noiseAmount, int(line), shortIsU);
+    vec3 ramp = cell ? vec3(-1.0) : stripRamp(p, crimpEnds, size, !shortIsU, int(line), a - line, b - line);
+    takeEntry(stripYarn(p, shortIsU, !cell, a, b, own, w * ownShare, vec3(-1.0)));
+    takeEntry(stripYarn(p, !shortIsU, false, 0.0, 0.0, shortIsU ? weftBrightness : warpBrightness, w * (1.0 - ownShare), ramp));
   }
 }
 
 // The entries' weighted means of normal, colours and occlusion (for image-based light).
 void filteredMeans(out vec3 N, out vec3 kd, out vec3 ks, out float occlusion) {
-  N = vec3(0.0);
-  kd = vec3(0.0);
-  ks = vec3(0.0);
-  occlusion = 0.0;
-  for (int k = 0; k < MAX_FILTERED_YARNS; k++) {
-    if (k >= filteredPx.yarnCount) break;
-    float w = filteredPx.yarns[k].weight;
-    N += w * filteredPx.yarns[k].N;
-    kd += w * filteredPx.yarns[k].kd;
-    ks += w * filteredPx.yarns[k].ks;
-    occlusion += w * filteredPx.yarns[k].occlusion;
-  }
-  N = normalize(N);
+  N = normalize(filteredPx.meanN);
+  kd = filteredPx.meanKd;
+  ks = filteredPx.meanKs;
+  occlusion = filteredPx.meanOcclusion;
+}
+
+// erfc(x) exp(x^2): A&S 7.1.26's polynomial, its exponential left to the caller, who shares it.
+float erfcPoly(float x) {
+  float t = 1.0 / (1.0 + 0.3275911 * x);
+  return ((((1.061405429 * t - 1.453152027) * t + 1.421413741) * t - 0.284496736) * t + 0.254829592) * t;
 }
 
 float erfcApprox(float x) {
-  float t = 1.0 / (1.0 + 0.3275911 * x);
-  return ((((1.061405429 * t - 1.453152027) * t + 1.421413741) * t - 0.284496736) * t + 0.254829592) * t * exp(-x * x);
+  return erfcPoly(x) * exp(-x * x);
+}
+
+// normalMass with ea = exp(-a^2 / 2), eb = exp(-b^2 / 2) given: two erfc, on the tails.
+float normalMassExp(float a, float b, float ea, float eb) {
+  const float k = 0.70710678;
+  float Ea = erfcPoly(abs(a) * k) * ea;
+  float Eb = erfcPoly(abs(b) * k) * eb;
+  return a >= 0.0 ? 0.5 * (Ea - Eb) : (b <= 0.0 ? 0.5 * (Eb - Ea) : 1.0 - 0.5 * (Ea + Eb));
 }
 
 float normalMass(float a, float b) {
-  const float k = 0.70710678;
-  if (a >= 0.0) return 0.5 * (erfcApprox(a * k) - erfcApprox(b * k));
-  if (b <= 0.0) return 0.5 * (erfcApprox(-b * k) - erfcApprox(-a * k));
-  return 1.0 - 0.5 * (erfcApprox(-a * k) + erfcApprox(b * k));
+  return normalMassExp(a, b, exp(-0.5 * a * a), exp(-0.5 * b * b));
 }
 
 // (ratio, offset)
 vec2 uniformLobe(float x, float sigma2, float h) {
-  if (h <= 1e-6) return vec2(1.0, 0.0);
   float sigma = sqrt(sigma2);
   float a = (-h - x) / sigma;
   float b = (h - x) / sigma;
-  float Z = normalMass(a, b);
+  float ea = exp(-0.5 * a * a);
+  float eb = exp(-0.5 * b * b);
+  float Z = normalMassExp(a, b, ea, eb);
   float w = sigma2 + h * h / 3.0;
   float g = exp(-0.5 * x * x / w) / sqrt(6.28318531 * w);
   float ratio = min(Z / (2.0 * h) / max(g, 1e-30), MAX_LOBE_RATIO);
-  float offset = Z > 1e-9 ? x + sigma * (exp(-0.5 * a * a) - exp(-0.5 * b * b)) / (2.50662827 * Z) : x;
-  return vec2(ratio, clamp(offset, -h, h));
+  float offset = Z > 1e-9 ? x + sigma * (ea - eb) / (2.50662827 * Z) : x;
+  return h <= 1e-6 ? vec2(1.0, 0.0) : vec2(ratio, clamp(offset, -h, h));
 }
 
+// The arguments are swapped, not the calls chosen: a shader would evaluate both calls.
 vec3 spreadNormal(bool warpUp, bool across, float t, float other) {
-  return warpUp == across ? perturbedNormal(t, other) : perturbedNormal(other, t);
+  bool xIsT = warpUp == across;
+  return perturbedNormal(xIsT ? t : other, xIsT ? other : t);
 }
 
-// (t0, t1, 1) or (0, 0, 0) when nothing is left
+// (t0, t1, 1) or (0, 0, 0) when nothing is left. The wi clip moves at most one end, so the wo
+// test reuses the other end's normal.
 vec3 clipToHorizon(bool warpUp, bool across, float other, float m, float h, vec3 wi, vec3 wo) {
   float t0 = m - h;
   float t1 = m + h;
-  for (int k = 0; k < 2; k++) {
-    vec3 w = k == 0 ? wi : wo;
-    float d0 = dot(spreadNormal(warpUp, across, t0, other), w);
-    float d1 = dot(spreadNormal(warpUp, across, t1, other), w);
-    if (d0 <= 0.0 && d1 <= 0.0) return vec3(0.0);
-    if (d0 < 0.0) t0 += (t1 - t0) * (d0 / (d0 - d1));
-    else if (d1 < 0.0) t1 = t0 + (t1 - t0) * (d0 / (d0 - d1));
-  }
-  return vec3(t0, t1, 1.0);
+  vec3 n0 = spreadNormal(warpUp, across, t0, other);
+  vec3 n1 = spreadNormal(warpUp, across, t1, other);
+  float d0 = dot(n0, wi);
+  float d1 = dot(n1, wi);
+  bool seen = d0 > 0.0 || d1 > 0.0;
+  bool move0 = d0 < 0.0;
+  bool move1 = !move0 && d1 < 0.0;
+  float s = d0 / (d0 - d1);
+  float tm = t0 + (t1 - t0) * s;
+  t0 = move0 ? tm : t0;
+  t1 = move1 ? tm : t1;
+  vec3 nm = spreadNormal(warpUp, across, tm, other);
+  d0 = dot(move0 ? nm : n0, wo);
+  d1 = dot(move1 ? nm : n1, wo);
+  seen = seen && (d0 > 0.0 || d1 > 0.0);
+  s = d0 / (d0 - d1);
+  tm = t0 + (t1 - t0) * s;
+  t0 = d0 < 0.0 ? tm : t0;
+  t1 = d0 >= 0.0 && d1 < 0.0 ? tm : t1;
+  return seen ? vec3(t0, t1, 1.0) : vec3(0.0);
 }
 
 float diffuseValue(bool warpUp, float t, float along, vec3 wi, vec3 wo, float F0) {
@@ -471,84 +530,67 @@ float diffuseValue(bool warpUp, float t, float along, vec3 wi, vec3 wo, float F0
 }
 
 float diffuseAcross(bool warpUp, float along, float m, float h, vec3 wi, vec3 wo, float F0) {
-  if (h <= 0.0) return diffuseValue(warpUp, m, along, wi, wo, F0);
   vec3 range = clipToHorizon(warpUp, true, along, m, h, wi, wo);
-  if (range.z == 0.0) return 0.0;
   float c = 0.5 * (range.x + range.y);
   float r = 0.5 * (range.y - range.x) * 0.57735027;
-  return 0.25 * (diffuseValue(warpUp, c - r, along, wi, wo, F0) + diffuseValue(warpUp, c + r, along, wi, wo, F0)) * (range.y - range.x) / h;
-}
-
-bool spreadSeesBoth(bool warpUp, float mA, float hA, float mX, float hX, vec3 wi, vec3 wo) {
-  float A = abs(mA) + hA;
-  float X = abs(mX) + hX;
-  float bx = warpUp ? X : A;
-  float by = warpUp ? A : X;
-  float r2 = bx * bx + by * by;
-  if (r2 >= 1.0) return false;
-  float zMin = sqrt(1.0 - r2);
-  return zMin * wi.z - bx * abs(wi.x) - by * abs(wi.y) > 0.0 && zMin * wo.z - bx * abs(wo.x) - by * abs(wo.y) > 0.0;
+  float share = h > 0.0 ? (range.y - range.x) / h : 2.0;
+  float v = 0.25 * (diffuseValue(warpUp, c - r, along, wi, wo, F0) + diffuseValue(warpUp, c + r, along, wi, wo, F0)) * share;
+  return range.z == 0.0 ? 0.0 : v;
 }
 
 float diffuseSpread(bool warpUp, float mA, float hA, float mX, float hX, vec3 wi, vec3 wo, float F0) {
-  if (spreadSeesBoth(warpUp, mA, hA, mX, hX, wi, wo)) {
-    float rA = hA * 0.57735027;
-    float rX = hX * 0.57735027;
-    return 0.25 * (diffuseValue(warpUp, mX - rX, mA - rA, wi, wo, F0) + diffuseValue(warpUp, mX + rX, mA - rA, wi, wo, F0)
-                 + diffuseValue(warpUp, mX - rX, mA + rA, wi, wo, F0) + diffuseValue(warpUp, mX + rX, mA + rA, wi, wo, F0));
-  }
-  if (hA <= 0.0) return diffuseAcross(warpUp, mA, mX, hX, wi, wo, F0);
   vec3 range = clipToHorizon(warpUp, false, mX, mA, hA, wi, wo);
-  if (range.z == 0.0) return 0.0;
   float c = 0.5 * (range.x + range.y);
   float r = 0.5 * (range.y - range.x) * 0.57735027;
-  return 0.25 * (diffuseAcross(warpUp, c - r, mX, hX, wi, wo, F0) + diffuseAcross(warpUp, c + r, mX, hX, wi, wo, F0)) * (range.y - range.x) / hA;
+  float share = hA > 0.0 ? (range.y - range.x) / hA : 2.0;
+  float v = 0.25 * (diffuseAcross(warpUp, c - r, mX, hX, wi, wo, F0) + diffuseAcross(warpUp, c + r, mX, hX, wi, wo, F0)) * share;
+  return range.z == 0.0 ? 0.0 : v;
 }
 
-float specularFiltered(bool warpUp, vec2 slope, float varAlong, float varAcross, vec3 wi, vec3 wo,
-                       float nu, float nv, float F0, float occlusion, float exponentAlong, float exponentAcross) {
-  vec3 N = perturbedNormal(slope.x, slope.y);
-  vec3 H = normalize(wi + wo);
+float specularFiltered(bool warpUp, vec3 N, vec3 H, float hAlong, float hAcross, float nu, float nv, vec2 sigma2, vec3 wi, vec3 wo) {
   float NoH = dot(N, H);
-  if (NoH <= 0.0) return 0.0;
   YarnFrame fr = yarnFrame(warpUp, N);
   float HoT = dot(H, fr.T);
   float HoB = dot(H, fr.B);
-  vec2 lT = uniformLobe(HoT / NoH, 1.0 / exponentAlong, sqrt(3.0 * varAlong));
-  vec2 lB = uniformLobe(HoB / NoH, 1.0 / exponentAcross, sqrt(3.0 * varAcross));
+  vec2 lT = uniformLobe(HoT / NoH, sigma2.x, hAlong);
+  vec2 lB = uniformLobe(HoB / NoH, sigma2.y, hAcross);
   float D = D_AshikhminShirley(NoH, HoT, HoB, nu, nv) * lT.x * lB.x;
   vec3 Nh = normalize(N + lT.y * fr.T + lB.y * fr.B);
-  return shadeYarnD(Nh, wi, wo, D, F0, vec3(0.0), vec3(1.0), occlusion).x * max(dot(Nh, wi), 0.0);
+  float NoL = dot(Nh, wi);
+  float NoV = dot(Nh, wo);
+  return NoH > 0.0 && NoL > 0.0 && NoV > 0.0 ? D / max(NoL, NoV) * NoL : 0.0;
 }
 
-float diffuseFiltered(bool warpUp, vec2 slope, float varAlong, float varAcross, vec3 wi, vec3 wo, float F0) {
+float diffuseFiltered(bool warpUp, vec2 slope, float hAlong, float hAcross, vec3 wi, vec3 wo, float F0) {
   float mA = warpUp ? slope.y : slope.x;
   float mX = warpUp ? slope.x : slope.y;
-  return diffuseSpread(warpUp, mA, sqrt(3.0 * varAlong), mX, sqrt(3.0 * varAcross), wi, wo, F0);
-}
-
-vec3 shadeEntry(FilteredYarn y, vec2 exponents, float F0, vec3 wi, vec3 wo) {
-  if (wi.z <= 0.0 || wo.z <= 0.0) return vec3(0.0);
-  float eA = exponents.x;
-  float eX = exponents.y;
-  float r = y.rampShare;
-  float spec = 0.0;
-  if (r < 1.0) spec += (1.0 - r) * specularFiltered(y.warpUp, y.slope, y.varAlong, y.varAcross, wi, wo, y.nu, y.nv, F0, y.occlusion, eA, eX);
-  vec2 rs = y.warpUp ? vec2(y.slope.x, y.slope.y + y.rampSlope) : vec2(y.slope.x + y.rampSlope, y.slope.y);
-  if (r > 0.0) spec += r * specularFiltered(y.warpUp, rs, y.varRamp, y.varAcross, wi, wo, widenExponent(eA, y.varRamp), y.nv, F0, y.occlusion, eA, eX);
-  float diff = y.rampSlope == 0.0
-    ? diffuseFiltered(y.warpUp, y.slope, (1.0 - r) * y.varAlong + r * y.varRamp, y.varAcross, wi, wo, F0)
-    : (1.0 - r) * diffuseFiltered(y.warpUp, y.slope, y.varAlong, y.varAcross, wi, wo, F0) + r * diffuseFiltered(y.warpUp, rs, y.varRamp, y.varAcross, wi, wo, F0);
-  return y.kd * diff + y.ks * spec;
+  return diffuseSpread(warpUp, mA, hAlong, mX, hAcross, wi, wo, F0);
 }
 
 vec3 shadeFilteredPixel(float F0, vec3 wi, vec3 wo) {
+  // What every lobe shares under this light: H, and Fresnel over A&S's 4 H.L.
+  vec3 H = normalize(wi + wo);
+  float HoL = dot(H, wi);
+  float specScale = F_Schlick(F0, HoL) / (4.0 * max(HoL, 1e-6));
+  vec2 sigma2 = 1.0 / filteredPx.exponents;
   vec3 o = vec3(0.0);
-  for (int k = 0; k < MAX_FILTERED_YARNS; k++) {
-    if (k >= filteredPx.yarnCount) break;
-    o += filteredPx.yarns[k].weight * shadeEntry(filteredPx.yarns[k], filteredPx.exponents, F0, wi, wo);
+  // shadeLobe's two halves, each in its loop over its own list. Each loop is written so that its
+  // body runs n times, not n + 1 (the exit is tested after it).
+  int n = filteredPx.lobeCount;
+  for (int k = 0; k < MAX_FILTERED_LOBES; k++) {
+    FilteredLobe l = filteredPx.lobes[k];
+    float spec = specularFiltered(l.warpUp, l.N, H, l.hAlong, l.hAcross, l.nu, l.nv, sigma2, wi, wo) * specScale;
+    o += k < n ? l.ks * spec : vec3(0.0);
+    if (k + 1 >= n) break;
   }
-  return o;
+  n = filteredPx.diffuseCount;
+  for (int k = 0; k < MAX_FILTERED_LOBES; k++) {
+    FilteredDiffuse d = filteredPx.diffuse[k];
+    float diff = diffuseFiltered(d.warpUp, d.slope, d.hAlong, d.hAcross, wi, wo, F0);
+    o += k < n ? d.kd * diff : vec3(0.0);
+    if (k + 1 >= n) break;
+  }
+  return wi.z <= 0.0 || wo.z <= 0.0 ? vec3(0.0) : o;
 }
 
 vec3 evaluateFabricFiltered(FabricParams p, highp usampler2D weave, highp usampler2D sat, highp sampler2D noiseSums, highp sampler2D crimpEnds, vec2 uv, vec3 wi, vec3 wo, vec2 dUVdx, vec2 dUVdy) {

@@ -1,7 +1,7 @@
 // Fabric parameters -> GPU state: the FabricParams uniform struct and the weave-table texture.
 // Both are derived from the model (prepareFabric, buildWeaveTable), never retyped.
 import * as THREE from 'three';
-import { buildWeaveTable, fabricStatistics, hexToLinear, noisePrefixTable, patternSize, type FabricParams, type WeaveTable } from '../model/index.ts';
+import { buildWeaveTable, fabricStatistics, hexToLinear, noisePrefixTable, packWeaveSat, patternSize, type FabricParams, type WeaveTable } from '../model/index.ts';
 
 export interface FabricUniformStruct {
   threadsPerUnit: THREE.Vector2;
@@ -103,10 +103,14 @@ export function iblRoughness(p: FabricParams): number {
   return Math.min(Math.max(Math.pow(2 / (e + 2), 0.25), 0.045), 1);
 }
 
-/** The pattern's summed-area table (src/model/filtered.ts buildWeaveSat) as an R32UI texture. */
+/**
+ * The pattern's summed-area table (src/model/filtered.ts buildWeaveSat) as an RGBA32UI texture of
+ * W x (2 H + 1), packed for the shader's corner lookups (packWeaveSat).
+ */
 export function createWeaveSatTexture(p: FabricParams): THREE.DataTexture {
   const { width, height } = patternSize(p.pattern);
-  return texelFetchTexture(fabricStatistics(p).sat, width + 1, height + 1, THREE.RedIntegerFormat, THREE.UnsignedIntType, 'R32UI');
+  const packed = packWeaveSat(fabricStatistics(p).sat, width, height);
+  return texelFetchTexture(packed, width, 2 * height + 1, THREE.RGBAIntegerFormat, THREE.UnsignedIntType, 'RGBA32UI');
 }
 
 /**
