@@ -54,9 +54,8 @@ export const metresPerUv: Readonly<Record<AnySceneName, number>> = Object.freeze
  * Which sides of the cloth a scene draws. A garment shows its inside at the waist and the hems,
  * so the jeans and loaded garments are double-sided (back faces show the cloth's back weave, see
  * WovenFabricMaterial). The closed sphere and the endless plane never show their back. The
- * drape's corner cones do, wrongly: about a thousand triangles of each face the box and lie
- * outside the side sheets, so drawn double-sided the corners turn to the back's white weft
- * when seen from outside. The test scenes therefore draw front faces only, as they always have.
+ * drape's corner cones do, wrongly: drawn double-sided, the corners turn to the back's white
+ * weft when seen from outside (about a thousand triangles of each corner face the box's axis). The test scenes therefore draw front faces only, as they always have.
  */
 export function clothSide(name: AnySceneName | 'garment'): THREE.Side {
   return name === 'jeans' || name === 'garment' ? THREE.DoubleSide : THREE.FrontSide;
