@@ -559,26 +559,48 @@ export function stripRamp(f: PreparedFabric, crossingWarp: boolean, line: number
 }
 
 /**
+ * The box's position along each axis as a sawtooth, boxSawtooth(U, bu) and boxSawtooth(V, bv):
+ * the mean and variance of 2 fract(t) - 1 over the box's extent in cells along u and along v.
+ * A yarn's across position (sigma_across = 2 fract(U) - 1 for a warp end, 2 fract(V) - 1 for a
+ * weft pick) and the slope of a crimp ramp (yarnCrimp (2 x - 1) at x = fract of the along
+ * coordinate, stripRamp) are this sawtooth along their axis; over whole yarns its mean is 0 and
+ * its variance 1/3, over a box that ends part way through a yarn they are not, and the end yarns
+ * tilt the mean normal (docs/MODEL.md item 24).
+ */
+export interface BoxSaws {
+  u: [mean: number, variance: number];
+  v: [mean: number, variance: number];
+}
+
+export function boxSaws(U: number, V: number, bu: number, bv: number): BoxSaws {
+  return { u: boxSawtooth(U, bu), v: boxSawtooth(V, bv) };
+}
+
+/**
  * A yarn type seen over many yarns along at least one axis of the footprint (the yarn level's
  * exact detail replaced by the cell statistics there). The across component is resolved when the
  * type's across axis is the strip's short one (`acrossLo..acrossHi`, cells, within one yarn);
- * otherwise it is spread over whole yarns. Along the yarn: whole floats, the fibres' spread on the
- * flat part and the crimp ramps as a mixture. `brightness` is the box-averaged noise of the yarns
- * seen. With resolved = false this is the cell level's entry for the type.
+ * otherwise it is the box's sawtooth along that axis (`saws`: whole yarns and the part yarns at
+ * the box's ends). Along the yarn: whole floats, the fibres' spread on the flat part and the crimp
+ * ramps as a mixture, the ramps' slopes the box's sawtooth along the yarn unless `ramp` gives
+ * them (the strip's crossing yarns). `brightness` is the box-averaged noise of the yarns seen.
+ * With resolved = false this is the cell level's entry for the type.
  */
 export function stripYarn(
   f: PreparedFabric, warpUp: boolean, resolved: boolean, acrossLo: number, acrossHi: number, brightness: number, weight: number,
-  ramp?: StripRamp,
+  saws: BoxSaws, ramp?: StripRamp,
 ): FilteredYarn {
   const p = f.params;
   const st = fabricStatistics(p);
   const t = warpUp ? 0 : 1;
   const fibreVar = (p.fibreCurvature * p.fibreCurvature) / 3;
+  const sawAcross = warpUp ? saws.u : saws.v;
+  const sawAlong = warpUp ? saws.v : saws.u;
   const rampShare = ramp ? ramp.share : st.crimpRampShare[t];
-  const rampVar = fibreVar + (ramp ? ramp.variance : (p.yarnCrimp * p.yarnCrimp) / 3);
-  const rampSlope = ramp ? ramp.slope : 0;
-  let acrossMean = 0;
-  let acrossVar = (p.yarnCurvature * p.yarnCurvature) / 3;
+  const rampVar = fibreVar + (ramp ? ramp.variance : p.yarnCrimp * p.yarnCrimp * sawAlong[1]);
+  const rampSlope = ramp ? ramp.slope : p.yarnCrimp * sawAlong[0];
+  let acrossMean = p.yarnCurvature * sawAcross[0];
+  let acrossVar = p.yarnCurvature * p.yarnCurvature * sawAcross[1];
   if (resolved) {
     // sigma_across = 2 x - 1 is linear in the cell coordinate x of this yarn.
     const i = Math.floor(0.5 * (acrossLo + acrossHi));
@@ -617,7 +639,7 @@ export function stripYarn(
  * the other type is averaged over the strip like the cell level; the coverage of each is exact
  * (summed-area table over the strip).
  */
-export function stripYarns(f: PreparedFabric, box: readonly [number, number, number, number], shortIsU: boolean, weight: number): FilteredYarn[] {
+export function stripYarns(f: PreparedFabric, box: readonly [number, number, number, number], shortIsU: boolean, weight: number, saws: BoxSaws): FilteredYarn[] {
   const p = f.params;
   const st = fabricStatistics(p);
   const [U0, V0, U1, V1] = box;
@@ -641,74 +663,191 @@ export function stripYarns(f: PreparedFabric, box: readonly [number, number, num
       ? boxYarnBrightness(table, p.noiseAmount, V0, V1, false)
       : boxYarnBrightness(table, p.noiseAmount, U0, U1, true);
     const ownShare = resolvedWarp ? warp : 1 - warp;
-    if (ownShare > 0) out.push(stripYarn(f, resolvedWarp, true, a, b, own, w * ownShare));
+    if (ownShare > 0) out.push(stripYarn(f, resolvedWarp, true, a, b, own, w * ownShare, saws));
     const line = Math.floor(0.5 * (a + b));
     const ramp = stripRamp(f, !resolvedWarp, line, a - line, b - line);
-    if (ownShare < 1) out.push(stripYarn(f, !resolvedWarp, false, 0, 0, other, w * (1 - ownShare), ramp));
+    if (ownShare < 1) out.push(stripYarn(f, !resolvedWarp, false, 0, 0, other, w * (1 - ownShare), saws, ramp));
   }
   return out;
 }
 
-export function filteredPixel(params: FabricParams, uv: readonly [number, number], fp: Footprint): FilteredPixel {
+/**
+ * A sheared footprint (every footprint off the centre column of a receding plane, and most on a
+ * draped cloth) is not an axis-aligned box: its u and v are correlated, and a twill's diagonal
+ * runs along or across it. The analytic mode cuts the footprint parallelogram (spanned by the
+ * pixel's dUVdx and dUVdy, in cells) into SHEAR_SLICES slices along the side that carries more of
+ * the correlation (|x y| of the side), each slice a parallelogram of its own with its own box;
+ * the slices together are the footprint. Two things keep this continuous, so nothing pops:
+ *  - how far the slices spread rises from 0 (every slice the whole footprint, at its centre:
+ *    exactly the single box) to 1 (the true slices) as the correlation |rho| goes from SHEAR_START
+ *    to SHEAR_END;
+ *  - where both sides carry about as much (their shares within SLICE_SIDE_BLEND of even), the
+ *    pixel takes both slicings, weighted, at twice the cost.
+ * A footprint without shear stays one box.
+ */
+export const SHEAR_SLICES = 4;
+export const SHEAR_START = 0.2;
+export const SHEAR_END = 0.5;
+export const SLICE_SIDE_BLEND = 0.1;
+
+export interface FootprintSlicing {
+  /** The sides in cells, dUVdx and dUVdy times the threads per unit. */
+  a: [number, number];
+  b: [number, number];
+  /** How far the slices spread, 0 to 1. */
+  spread: number;
+  /** Slices per side taken (1 without shear, else SHEAR_SLICES). */
+  count: number;
+  /** Weight of the slicing across a (the rest is b's); 1 without shear. */
+  weightA: number;
+  /** The virtual slices to take, [first, end): 0 .. count - 1 slice a, count .. 2 count - 1 slice b. */
+  first: number;
+  end: number;
+}
+
+/** Slices per side the material may take (its footprintSlices option; 1 turns slicing off). */
+export const FOOTPRINT_SLICE_CHOICES = [1, 2, 4] as const;
+
+export function footprintSlicing(threadsPerUnit: readonly [number, number], fp: Footprint, slices: number = SHEAR_SLICES): FootprintSlicing {
+  const a: [number, number] = [fp.dUVdx[0] * threadsPerUnit[0], fp.dUVdx[1] * threadsPerUnit[1]];
+  const b: [number, number] = [fp.dUVdy[0] * threadsPerUnit[0], fp.dUVdy[1] * threadsPerUnit[1]];
+  // Twelve times the footprint's variances and covariance in cells (a box of width w: w^2).
+  const A = a[0] * a[0] + b[0] * b[0];
+  const B = a[1] * a[1] + b[1] * b[1];
+  const C = a[0] * a[1] + b[0] * b[1];
+  const rho = A > 0 && B > 0 ? Math.min(Math.abs(C) / Math.sqrt(A * B), 1) : 0;
+  const spread = slices > 1 ? smoothstep(SHEAR_START, SHEAR_END, rho) : 0;
+  const count = spread > 0 ? slices : 1;
+  const ca = Math.abs(a[0] * a[1]);
+  const cb = Math.abs(b[0] * b[1]);
+  const shareB = ca + cb > 0 ? cb / (ca + cb) : 0;
+  const weightA = spread > 0 ? 1 - smoothstep(0.5 - SLICE_SIDE_BLEND, 0.5 + SLICE_SIDE_BLEND, shareB) : 1;
+  return { a, b, spread, count, weightA, first: weightA > 0 ? 0 : count, end: weightA < 1 ? 2 * count : count };
+}
+
+export interface FootprintSlice {
+  /** The slice's centre, cells from the footprint's. */
+  offset: [number, number];
+  /** Its box (footprintBox of its sides), cells. */
+  box: [number, number];
+  /** Its share of the pixel. */
+  weight: number;
+}
+
+/** Virtual slice s of the slicing (footprintSlicing). */
+export function footprintSlice(sl: FootprintSlicing, s: number): FootprintSlice {
+  const acrossA = s < sl.count;
+  const k = acrossA ? s : s - sl.count;
+  const t = sl.count > 1 ? (k + 0.5) / sl.count - 0.5 : 0;
+  // The sliced side shrinks from whole (spread 0) to 1 / count of itself (spread 1).
+  const h = 1 - (sl.spread * (sl.count - 1)) / sl.count;
+  const cut = acrossA ? sl.a : sl.b;
+  const ha = acrossA ? h : 1;
+  const hb = acrossA ? 1 : h;
+  return {
+    offset: [t * sl.spread * cut[0], t * sl.spread * cut[1]],
+    box: [Math.hypot(ha * sl.a[0], hb * sl.b[0]), Math.hypot(ha * sl.a[1], hb * sl.b[1])],
+    weight: (acrossA ? sl.weightA : 1 - sl.weightA) / sl.count,
+  };
+}
+
+/** Coverage-weighted mixture of the slices' sawtooth moments (one yarn type's cell-level entry). */
+class SawMixture {
+  w = 0;
+  m = [0, 0];
+  q = [0, 0];
+  add(saws: BoxSaws, w: number): void {
+    this.w += w;
+    [saws.u, saws.v].forEach(([mean, variance], a) => {
+      this.m[a] += w * mean;
+      this.q[a] += w * (variance + mean * mean);
+    });
+  }
+  saws(): BoxSaws {
+    const w = Math.max(this.w, 1e-30);
+    const axis = (a: number): [number, number] => {
+      const mean = this.m[a] / w;
+      return [mean, Math.max(this.q[a] / w - mean * mean, 0)];
+    };
+    return { u: axis(0), v: axis(1) };
+  }
+}
+
+export function filteredPixel(params: FabricParams, uv: readonly [number, number], fp: Footprint, slices: number = SHEAR_SLICES): FilteredPixel {
   const f = prepareFabric(params);
   const p = params;
   const st = fabricStatistics(params);
   const tpu = f.threadsPerUnit;
-  const [bu, bv] = footprintBox(tpu, fp);
-  // Three levels, by the footprint's long and short sides: the yarn level while the long side is
-  // under a cell, the strip level while only the short one is, the cell level beyond.
-  const betaLong = smoothstep(CELL_LEVEL_START, CELL_LEVEL_END, Math.max(bu, bv));
-  const betaShort = smoothstep(CELL_LEVEL_START, CELL_LEVEL_END, Math.min(bu, bv));
-  const beta = betaLong * betaShort;
+  const slicing = footprintSlicing(tpu, fp, slices);
   const U = uv[0] * tpu[0];
   const V = uv[1] * tpu[1];
-
-  // Yarn level: a box of at most one cell a side overlaps at most 2 x 2 cells; each is shaded
-  // with its detail filtered over its part of the box, weighted by that part's area (exact).
-  // (The GLSL loops over the cols x rows cells that the box overlaps, as here.)
   const yarns: FilteredYarn[] = [];
-  if (betaLong < 1) {
-    const U0 = U - 0.5 * bu;
-    const V0 = V - 0.5 * bv;
-    const i0 = Math.floor(U0);
-    const j0 = Math.floor(V0);
-    const level = 1 - betaLong;
-    const sized = bu > 0 && bv > 0;
-    const cols = U0 + bu > i0 + 1 ? 2 : 1;
-    const rows = V0 + bv > j0 + 1 ? 2 : 1;
-    if (!sized) {
-      // A footprint of zero size sits in one cell with weight one.
-      yarns.push(filteredYarn(f, uv, 0, 0, level));
-    } else {
-      for (let k = 0; k < cols * rows; k++) {
-        const di = k % cols;
-        const dj = Math.floor(k / cols);
-        const ulo = Math.max(U0, i0 + di);
-        const uhi = Math.min(U0 + bu, i0 + di + 1);
-        const vlo = Math.max(V0, j0 + dj);
-        const vhi = Math.min(V0 + bv, j0 + dj + 1);
-        const ou = Math.max(uhi - ulo, 0);
-        const ov = Math.max(vhi - vlo, 0);
-        if (ou <= 0 || ov <= 0) continue;
-        yarns.push(filteredYarn(f, [(0.5 * (ulo + uhi)) / tpu[0], (0.5 * (vlo + vhi)) / tpu[1]], ou, ov, (level * (ou * ov)) / (bu * bv)));
+  // The cell level's two entries gather every slice's coverage and end yarns.
+  const warpMix = new SawMixture();
+  const weftMix = new SawMixture();
+  let beta = 0;
+  for (let s = slicing.first; s < slicing.end; s++) {
+    // Each slice is a footprint of its own, with its own levels.
+    const slice = footprintSlice(slicing, s);
+    const [su, sv] = slice.box;
+    const Uk = U + slice.offset[0];
+    const Vk = V + slice.offset[1];
+    // Three levels, by the slice's long and short sides: the yarn level while the long side is
+    // under a cell, the strip level while only the short one is, the cell level beyond.
+    const betaLong = smoothstep(CELL_LEVEL_START, CELL_LEVEL_END, Math.max(su, sv));
+    const betaShort = smoothstep(CELL_LEVEL_START, CELL_LEVEL_END, Math.min(su, sv));
+    const cellWeight = betaLong * betaShort;
+    const stripWeight = betaLong * (1 - betaShort);
+    beta += slice.weight * cellWeight;
+    // Yarn level: a box of at most one cell a side overlaps at most 2 x 2 cells; each is shaded
+    // with its detail filtered over its part of the box, weighted by that part's area (exact).
+    // (The GLSL loops over the slices and the cols x rows cells that each box overlaps, as here.)
+    if (betaLong < 1) {
+      const U0 = Uk - 0.5 * su;
+      const V0 = Vk - 0.5 * sv;
+      const i0 = Math.floor(U0);
+      const j0 = Math.floor(V0);
+      const level = (1 - betaLong) * slice.weight;
+      const sized = su > 0 && sv > 0;
+      const cols = U0 + su > i0 + 1 ? 2 : 1;
+      const rows = V0 + sv > j0 + 1 ? 2 : 1;
+      if (!sized) {
+        // A footprint of zero size sits in one cell with weight one.
+        yarns.push(filteredYarn(f, [Uk / tpu[0], Vk / tpu[1]], 0, 0, level));
+      } else {
+        for (let c = 0; c < cols * rows; c++) {
+          const di = c % cols;
+          const dj = Math.floor(c / cols);
+          const ulo = Math.max(U0, i0 + di);
+          const uhi = Math.min(U0 + su, i0 + di + 1);
+          const vlo = Math.max(V0, j0 + dj);
+          const vhi = Math.min(V0 + sv, j0 + dj + 1);
+          const ou = Math.max(uhi - ulo, 0);
+          const ov = Math.max(vhi - vlo, 0);
+          if (ou <= 0 || ov <= 0) continue;
+          yarns.push(filteredYarn(f, [(0.5 * (ulo + uhi)) / tpu[0], (0.5 * (vlo + vhi)) / tpu[1]], ou, ov, (level * (ou * ov)) / (su * sv)));
+        }
       }
     }
+    const box: [number, number, number, number] = [Uk - 0.5 * su, Vk - 0.5 * sv, Uk + 0.5 * su, Vk + 0.5 * sv];
+    const saws = boxSaws(Uk, Vk, su, sv);
+    // Strip level.
+    if (stripWeight > 0) yarns.push(...stripYarns(f, box, su <= sv, stripWeight * slice.weight, saws));
+    // Cell level: warp and weft in their exact proportions over the slice's box, gathered.
+    if (cellWeight > 0) {
+      const c = warpCoverageInBox(st.sat, f.table.width, f.table.height, box[0], box[1], box[2], box[3]);
+      warpMix.add(saws, slice.weight * cellWeight * c);
+      weftMix.add(saws, slice.weight * cellWeight * (1 - c));
+    }
   }
-  // Strip level.
-  const stripWeight = betaLong * (1 - betaShort);
-  if (stripWeight > 0) {
-    yarns.push(...stripYarns(f, [U - 0.5 * bu, V - 0.5 * bv, U + 0.5 * bu, V + 0.5 * bv], bu <= bv, stripWeight));
-  }
-
-  // Cell level: warp and weft in their exact proportions over the box.
   if (beta > 0) {
-    const warpCoverage = warpCoverageInBox(st.sat, f.table.width, f.table.height, U - 0.5 * bu, V - 0.5 * bv, U + 0.5 * bu, V + 0.5 * bv);
-    // The yarns under the footprint: warp ends along u, weft picks along v.
+    // The noise of the yarns under the whole footprint: warp ends along u, weft picks along v.
+    const [bu, bv] = footprintBox(tpu, fp);
     const table = noisePrefixTable();
     const warpBrightness = boxYarnBrightness(table, p.noiseAmount, U - 0.5 * bu, U + 0.5 * bu, true);
     const weftBrightness = boxYarnBrightness(table, p.noiseAmount, V - 0.5 * bv, V + 0.5 * bv, false);
-    if (warpCoverage > 0) yarns.push(stripYarn(f, true, false, 0, 0, warpBrightness, beta * warpCoverage));
-    if (warpCoverage < 1) yarns.push(stripYarn(f, false, false, 0, 0, weftBrightness, beta * (1 - warpCoverage)));
+    if (warpMix.w > 0) yarns.push(stripYarn(f, true, false, 0, 0, warpBrightness, warpMix.w, warpMix.saws()));
+    if (weftMix.w > 0) yarns.push(stripYarn(f, false, false, 0, 0, weftBrightness, weftMix.w, weftMix.saws()));
   }
   const exponents: [number, number] = [p.exponentAlong, p.exponentAcross];
   return { beta, exponents, yarns, lobes: yarns.flatMap((y) => entryLobes(y, exponents)) };
@@ -757,10 +896,11 @@ export function normalMassExp(a: number, b: number, ea: number, eb: number): num
 }
 
 /**
- * At most this many lobes in a pixel: 4 yarn-level cells of one lobe each, and 2 strips and the
- * cell level's box with two entries of up to two lobes (flat part and crimp ramps) each.
+ * At most this many lobes in a pixel: per slice of the footprint (footprintSlice, up to twice
+ * SHEAR_SLICES) 4 yarn-level cells of one lobe each and 2 strips with two entries of up to two
+ * lobes (flat part and crimp ramps) each; and the cell level's two entries of up to two lobes.
  */
-export const MAX_FILTERED_LOBES = 16;
+export const MAX_FILTERED_LOBES = 2 * 12 * Math.max(...FOOTPRINT_SLICE_CHOICES) + 4;
 
 /** Upper bound of uniformLobe's ratio (reached on the shoulders of a wide spread, about 1.6). */
 export const MAX_LOBE_RATIO = 4;
@@ -936,6 +1076,7 @@ export function shadeFilteredPixel(fp: FilteredPixel, F0: number, wi: readonly n
   return out;
 }
 
-export function evaluateFabricFiltered(params: FabricParams, q: FabricQuery, fp: Footprint): Vec3 {
-  return shadeFilteredPixel(filteredPixel(params, q.uv, fp), params.fresnelF0, q.wi, q.wo);
+/** `slices`: the material's footprintSlices (footprintSlicing). */
+export function evaluateFabricFiltered(params: FabricParams, q: FabricQuery, fp: Footprint, slices: number = SHEAR_SLICES): Vec3 {
+  return shadeFilteredPixel(filteredPixel(params, q.uv, fp, slices), params.fresnelF0, q.wi, q.wo);
 }

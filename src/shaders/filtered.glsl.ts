@@ -13,6 +13,10 @@ import {
   PREFILTER_MAX_SAMPLES,
   PREFILTER_MIN_SAMPLES,
   PREFILTER_THRESHOLD_METRES,
+  SHEAR_END,
+  SHEAR_SLICES,
+  SHEAR_START,
+  SLICE_SIDE_BLEND,
 } from '../model/filtered.ts';
 
 const f = (x: number) => (Number.isInteger(x) ? x.toFixed(1) : String(x));
@@ -25,6 +29,13 @@ export const filteredGlsl = /* glsl */ `
 #define PREFILTER_THRESHOLD_METRES ${f(PREFILTER_THRESHOLD_METRES)}
 #define CELL_LEVEL_START ${f(CELL_LEVEL_START)}
 #define CELL_LEVEL_END ${f(CELL_LEVEL_END)}
+// The material's footprintSlices (1: no slicing).
+#ifndef WEFT_SHEAR_SLICES
+#define WEFT_SHEAR_SLICES ${SHEAR_SLICES}
+#endif
+#define SHEAR_START ${f(SHEAR_START)}
+#define SHEAR_END ${f(SHEAR_END)}
+#define SLICE_SIDE_BLEND ${f(SLICE_SIDE_BLEND)}
 #define MIN_OCCLUSION 0.1
 #define MAX_LOBE_RATIO ${f(MAX_LOBE_RATIO)}
 #define NOISE_PREFIX_WIDTH ${NOISE_PREFIX_WIDTH}
@@ -216,7 +227,12 @@ struct FilteredDiffuse {
   vec3 kd;
 };
 
-#define MAX_FILTERED_LOBES ${MAX_FILTERED_LOBES}
+// MAX_FILTERED_LOBES (${MAX_FILTERED_LOBES}) for the slices compiled in.
+#if WEFT_SHEAR_SLICES > 1
+#define MAX_FILTERED_LOBES (24 * WEFT_SHEAR_SLICES + 4)
+#else
+#define MAX_FILTERED_LOBES 16
+#endif
 
 struct FilteredPixel {
   vec2 exponents;
@@ -341,16 +357,19 @@ vec3 stripRamp(FabricParams p, highp sampler2D crimpEnds, ivec2 patternSize, boo
   return vec3(xc < 0.5 ? ends.x : ends.y, c * (2.0 * xc - 1.0), w * w / 12.0);
 }
 
-// ramp.x < 0: the type's symmetric mixture (crimpRampShare)
-FilteredYarn stripYarn(FabricParams p, bool warpUp, bool resolved, float acrossLo, float acrossHi, float brightness, float weight, vec3 ramp) {
+// ramp.x < 0: the type's crimp mixture (crimpRampShare), its ramps' slopes the box's sawtooth
+// along the yarn. saws: boxSaws, (mean, variance) along u in .xy and along v in .zw.
+FilteredYarn stripYarn(FabricParams p, bool warpUp, bool resolved, float acrossLo, float acrossHi, float brightness, float weight, vec4 saws, vec3 ramp) {
   FilteredYarn o;
   float fibreVar = p.fibreCurvature * p.fibreCurvature / 3.0;
   bool given = ramp.x >= 0.0;
+  vec2 sawAcross = warpUp ? saws.xy : saws.zw;
+  vec2 sawAlong = warpUp ? saws.zw : saws.xy;
   vec2 typeShares = fabricBack ? p.crimpRampShareBack : p.crimpRampShare;
   float rampShare = given ? ramp.x : (warpUp ? typeShares.x : typeShares.y);
-  float rampVar = fibreVar + (given ? ramp.z : p.yarnCrimp * p.yarnCrimp / 3.0);
-  float acrossMean = 0.0;
-  float acrossVar = p.yarnCurvature * p.yarnCurvature / 3.0;
+  float rampVar = fibreVar + (given ? ramp.z : p.yarnCrimp * p.yarnCrimp * sawAlong.y);
+  float acrossMean = p.yarnCurvature * sawAcross.x;
+  float acrossVar = p.yarnCurvature * p.yarnCurvature * sawAcross.y;
   if (resolved) {
     float i = floor(0.5 * (acrossLo + acrossHi));
     float lo = acrossLo - i;
@@ -365,7 +384,7 @@ FilteredYarn stripYarn(FabricParams p, bool warpUp, bool resolved, float acrossL
   o.varAcross = acrossVar;
   o.rampShare = rampShare;
   o.varRamp = rampVar;
-  o.rampSlope = given ? ramp.y : 0.0;
+  o.rampSlope = given ? ramp.y : p.yarnCrimp * sawAlong.x;
   o.N = perturbedNormal(o.slope.x, o.slope.y);
   o.nu = widenExponent(p.exponentAlong, fibreVar);
   o.nv = widenExponent(p.exponentAcross, acrossVar);
@@ -393,15 +412,54 @@ FilteredYarn yarnLevelCell(FabricParams p, highp usampler2D weave, vec2 tpu, vec
   return filteredYarn(p, weave, at, sized ? ou : 0.0, sized ? ov : 0.0, level * weight);
 }
 
+// The footprint's slicing (footprintSlicing): its sides in cells, the spread, slices per side,
+// the weight of slicing across a, and the virtual slices [first, end).
+struct FootprintSlicing {
+  vec2 a;
+  vec2 b;
+  float spread;
+  int count;
+  float weightA;
+  int first;
+  int end;
+};
+
+FootprintSlicing footprintSlicing(vec2 threadsPerUnit, vec2 dUVdx, vec2 dUVdy) {
+  FootprintSlicing o;
+  o.a = dUVdx * threadsPerUnit;
+  o.b = dUVdy * threadsPerUnit;
+  float A = o.a.x * o.a.x + o.b.x * o.b.x;
+  float B = o.a.y * o.a.y + o.b.y * o.b.y;
+  float C = o.a.x * o.a.y + o.b.x * o.b.y;
+  float rho = A > 0.0 && B > 0.0 ? min(abs(C) / sqrt(A * B), 1.0) : 0.0;
+  o.spread = WEFT_SHEAR_SLICES > 1 ? smoothstep(SHEAR_START, SHEAR_END, rho) : 0.0;
+  o.count = o.spread > 0.0 ? WEFT_SHEAR_SLICES : 1;
+  float ca = abs(o.a.x * o.a.y);
+  float cb = abs(o.b.x * o.b.y);
+  float shareB = ca + cb > 0.0 ? cb / (ca + cb) : 0.0;
+  o.weightA = o.spread > 0.0 ? 1.0 - smoothstep(0.5 - SLICE_SIDE_BLEND, 0.5 + SLICE_SIDE_BLEND, shareB) : 1.0;
+  o.first = o.weightA > 0.0 ? 0 : o.count;
+  o.end = o.weightA < 1.0 ? 2 * o.count : o.count;
+  return o;
+}
+
+// Virtual slice s (footprintSlice): its centre's offset in cells in .xy, its box in .zw; its weight.
+vec4 footprintSlice(FootprintSlicing sl, int s, out float weight) {
+  bool acrossA = s < sl.count;
+  int k = acrossA ? s : s - sl.count;
+  float n = float(sl.count);
+  float t = sl.count > 1 ? (float(k) + 0.5) / n - 0.5 : 0.0;
+  float h = 1.0 - sl.spread * (n - 1.0) / n;
+  vec2 cut = acrossA ? sl.a : sl.b;
+  float ha = acrossA ? h : 1.0;
+  float hb = acrossA ? 1.0 : h;
+  weight = (acrossA ? sl.weightA : 1.0 - sl.weightA) / n;
+  return vec4(t * sl.spread * cut, length(vec2(ha * sl.a.x, hb * sl.b.x)), length(vec2(ha * sl.a.y, hb * sl.b.y)));
+}
+
 void filteredPixel(FabricParams p, highp usampler2D weave, highp usampler2D sat, highp sampler2D noiseSums, highp sampler2D crimpEnds, vec2 uv, vec2 dUVdx, vec2 dUVdy) {
   vec2 tpu = p.threadsPerUnit;
-  vec2 box = footprintBox(tpu, dUVdx, dUVdy);
-  float bu = box.x;
-  float bv = box.y;
-  float betaLong = smoothstep(CELL_LEVEL_START, CELL_LEVEL_END, max(bu, bv));
-  float betaShort = smoothstep(CELL_LEVEL_START, CELL_LEVEL_END, min(bu, bv));
-  float beta = betaLong * betaShort;
-  float stripWeight = betaLong * (1.0 - betaShort);
+  FootprintSlicing sl = footprintSlicing(tpu, dUVdx, dUVdy);
   filteredPx.exponents = vec2(p.exponentAlong, p.exponentAcross);
   filteredPx.lobeCount = 0;
   filteredPx.diffuseCount = 0;
@@ -409,48 +467,90 @@ void filteredPixel(FabricParams p, highp usampler2D weave, highp usampler2D sat,
   filteredPx.meanKd = vec3(0.0);
   filteredPx.meanKs = vec3(0.0);
   filteredPx.meanOcclusion = 0.0;
-  float U = uv.x * tpu.x;
-  float V = uv.y * tpu.y;
-  float U0 = U - 0.5 * bu;
-  float V0 = V - 0.5 * bv;
-  vec4 fp = vec4(U0, V0, U + 0.5 * bu, V + 0.5 * bv);
   ivec2 size = weaveRepeat(weave);
-  // Every level is a loop with as many iterations as it has cells, strips or boxes at this pixel,
-  // 0 where it has no weight: a CPU rasteriser's quad runs a loop body as often as its busiest
-  // lane needs (at least once) but both sides of every branch, so a level behind an if would cost
-  // everywhere.
-  // Yarn level: the cells the box overlaps, 1 to 2 x 2.
-  int cols = U0 + bu > floor(U0) + 1.0 ? 2 : 1;
-  int rows = V0 + bv > floor(V0) + 1.0 ? 2 : 1;
-  int cells = betaLong < 1.0 ? (bu > 0.0 && bv > 0.0 ? cols * rows : 1) : 0;
-  for (int k = 0; k < cells; k++) takeEntry(yarnLevelCell(p, weave, tpu, uv, U0, V0, bu, bv, k, cols, 1.0 - betaLong));
-  // Strip and cell levels: boxes 0 and 1 are the strips (the box cut at the cell boundary on its
-  // short axis), the last the whole box; each gives its warp coverage (36 texel fetches) and two
-  // entries: the yarn type resolved along the short axis and the other type.
-  bool shortIsU = bu <= bv;
-  float lo = shortIsU ? fp.x : fp.y;
-  float hi = shortIsU ? fp.z : fp.w;
-  float cut = floor(hi);
-  bool twoStrips = cut > lo && cut < hi;
-  int strips = stripWeight > 0.0 ? (twoStrips ? 2 : 1) : 0;
-  int boxes = strips + (beta > 0.0 ? 1 : 0);
-  // The noise of the yarns under the footprint: warp ends along u, weft picks along v.
-  float warpBrightness = boxYarnBrightness(noiseSums, p.noiseAmount, fp.x, fp.z, true);
-  float weftBrightness = boxYarnBrightness(noiseSums, p.noiseAmount, fp.y, fp.w, false);
-  for (int n = 0; n < boxes; n++) {
-    bool cell = n == strips;
-    float a = n == 0 ? lo : cut;
-    float b = (n == 0 && twoStrips) ? cut : hi;
-    vec4 bx = cell ? fp : (shortIsU ? vec4(a, fp.y, b, fp.w) : vec4(fp.x, a, fp.z, b));
-    float coverage = warpCoverageInBox(sat, float(size.x), float(size.y), bx.x, bx.y, bx.z, bx.w);
-    float w = cell ? beta : stripWeight * (hi > lo ? (b - a) / (hi - lo) : 1.0);
-    float ownShare = shortIsU ? coverage : 1.0 - coverage;
-    float line = floor(0.5 * (a + b));
-    float own = cell ? (shortIsU ? warpBrightness : weftBrightness) : yarnBrightness(p.noiseAmount, int(line), shortIsU);
-    vec3 ramp = cell ? vec3(-1.0) : stripRamp(p, crimpEnds, size, !shortIsU, int(line), a - line, b - line);
-    takeEntry(stripYarn(p, shortIsU, !cell, a, b, own, w * ownShare, vec3(-1.0)));
-    takeEntry(stripYarn(p, !shortIsU, false, 0.0, 0.0, shortIsU ? weftBrightness : warpBrightness, w * (1.0 - ownShare), ramp));
+  // The cell level's two entries gather every slice's coverage (w) and its sawtooths' first and
+  // second moments along u (.xy) and v (.zw), weighted by coverage (SawMixture).
+  float warpW = 0.0;
+  vec4 warpM = vec4(0.0);
+  float weftW = 0.0;
+  vec4 weftM = vec4(0.0);
+  for (int s = sl.first; s < 2 * WEFT_SHEAR_SLICES; s++) {
+    float sliceWeight;
+    vec4 slice = footprintSlice(sl, s, sliceWeight);
+    float bu = slice.z;
+    float bv = slice.w;
+    float U = uv.x * tpu.x + slice.x;
+    float V = uv.y * tpu.y + slice.y;
+    float betaLong = smoothstep(CELL_LEVEL_START, CELL_LEVEL_END, max(bu, bv));
+    float betaShort = smoothstep(CELL_LEVEL_START, CELL_LEVEL_END, min(bu, bv));
+    float cellWeight = betaLong * betaShort;
+    float stripWeight = betaLong * (1.0 - betaShort);
+    float U0 = U - 0.5 * bu;
+    float V0 = V - 0.5 * bv;
+    vec4 fp = vec4(U0, V0, U + 0.5 * bu, V + 0.5 * bv);
+    vec2 sawU = boxSawtooth(U, bu);
+    vec2 sawV = boxSawtooth(V, bv);
+    vec4 saws = vec4(sawU, sawV);
+    // Every level is a loop with as many iterations as it has cells, strips or boxes at this pixel,
+    // 0 where it has no weight: a CPU rasteriser's quad runs a loop body as often as its busiest
+    // lane needs (at least once) but both sides of every branch, so a level behind an if would cost
+    // everywhere.
+    // Yarn level: the cells the box overlaps, 1 to 2 x 2.
+    int cols = U0 + bu > floor(U0) + 1.0 ? 2 : 1;
+    int rows = V0 + bv > floor(V0) + 1.0 ? 2 : 1;
+    int cells = betaLong < 1.0 ? (bu > 0.0 && bv > 0.0 ? cols * rows : 1) : 0;
+    for (int k = 0; k < cells; k++) takeEntry(yarnLevelCell(p, weave, tpu, vec2(U, V) / tpu, U0, V0, bu, bv, k, cols, (1.0 - betaLong) * sliceWeight));
+    // Strip and cell levels: boxes 0 and 1 are the strips (the box cut at the cell boundary on its
+    // short axis), the last the whole box; each gives its warp coverage (36 texel fetches). A strip
+    // gives two entries, the yarn type resolved along the short axis and the other type; the
+    // whole box adds its coverage to the cell level's mixtures.
+    bool shortIsU = bu <= bv;
+    float lo = shortIsU ? fp.x : fp.y;
+    float hi = shortIsU ? fp.z : fp.w;
+    float cut = floor(hi);
+    bool twoStrips = cut > lo && cut < hi;
+    int strips = stripWeight > 0.0 ? (twoStrips ? 2 : 1) : 0;
+    int boxes = strips + (cellWeight > 0.0 ? 1 : 0);
+    // The strips' other type: the noise of its yarns along the strip.
+    float other = shortIsU ? boxYarnBrightness(noiseSums, p.noiseAmount, fp.y, fp.w, false) : boxYarnBrightness(noiseSums, p.noiseAmount, fp.x, fp.z, true);
+    for (int n = 0; n < boxes; n++) {
+      bool cell = n == strips;
+      float a = n == 0 ? lo : cut;
+      float b = (n == 0 && twoStrips) ? cut : hi;
+      vec4 bx = cell ? fp : (shortIsU ? vec4(a, fp.y, b, fp.w) : vec4(fp.x, a, fp.z, b));
+      float coverage = warpCoverageInBox(sat, float(size.x), float(size.y), bx.x, bx.y, bx.z, bx.w);
+      if (cell) {
+        vec4 m = vec4(sawU.x, sawU.y + sawU.x * sawU.x, sawV.x, sawV.y + sawV.x * sawV.x);
+        float w = sliceWeight * cellWeight;
+        warpW += w * coverage;
+        warpM += w * coverage * m;
+        weftW += w * (1.0 - coverage);
+        weftM += w * (1.0 - coverage) * m;
+      } else {
+        float w = stripWeight * sliceWeight * (hi > lo ? (b - a) / (hi - lo) : 1.0);
+        float ownShare = shortIsU ? coverage : 1.0 - coverage;
+        float line = floor(0.5 * (a + b));
+        float own = yarnBrightness(p.noiseAmount, int(line), shortIsU);
+        vec3 ramp = stripRamp(p, crimpEnds, size, !shortIsU, int(line), a - line, b - line);
+        takeEntry(stripYarn(p, shortIsU, true, a, b, own, w * ownShare, saws, vec3(-1.0)));
+        takeEntry(stripYarn(p, !shortIsU, false, 0.0, 0.0, other, w * (1.0 - ownShare), saws, ramp));
+      }
+    }
+    if (s + 1 >= sl.end) break;
   }
+  // The cell level, once: the noise of the yarns under the whole footprint (warp ends along u,
+  // weft picks along v), the slices' mixtures.
+  vec2 box = footprintBox(tpu, dUVdx, dUVdy);
+  vec2 U = uv.x * tpu.x + vec2(-0.5, 0.5) * box.x;
+  vec2 V = uv.y * tpu.y + vec2(-0.5, 0.5) * box.y;
+  float warpBrightness = boxYarnBrightness(noiseSums, p.noiseAmount, U.x, U.y, true);
+  float weftBrightness = boxYarnBrightness(noiseSums, p.noiseAmount, V.x, V.y, false);
+  vec4 wm = warpM / max(warpW, 1e-30);
+  vec4 fm = weftM / max(weftW, 1e-30);
+  vec4 warpSaws = vec4(wm.x, max(wm.y - wm.x * wm.x, 0.0), wm.z, max(wm.w - wm.z * wm.z, 0.0));
+  vec4 weftSaws = vec4(fm.x, max(fm.y - fm.x * fm.x, 0.0), fm.z, max(fm.w - fm.z * fm.z, 0.0));
+  takeEntry(stripYarn(p, true, false, 0.0, 0.0, warpBrightness, warpW, warpSaws, vec3(-1.0)));
+  takeEntry(stripYarn(p, false, false, 0.0, 0.0, weftBrightness, weftW, weftSaws, vec3(-1.0)));
 }
 
 // The entries' weighted means of normal, colours and occlusion (for image-based light).

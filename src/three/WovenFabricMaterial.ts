@@ -14,7 +14,7 @@
 //
 // Every fabric parameter is a uniform (or the weave texture): changing one never recompiles.
 import * as THREE from 'three';
-import { assertParams, defaultParams, mergeParams, type FabricParams, type UvBounds } from '../model/index.ts';
+import { assertParams, defaultParams, FOOTPRINT_SLICE_CHOICES, mergeParams, SHEAR_SLICES, type FabricParams, type UvBounds } from '../model/index.ts';
 import { fabricGlsl } from '../shaders/index.ts';
 import {
   createFabricUniformStruct,
@@ -231,7 +231,16 @@ export interface WovenFabricMaterialParameters extends THREE.MeshStandardMateria
   aaMode?: AaMode;
   /** Debug view (default 'none'). */
   debugView?: DebugView;
+  /**
+   * Slices of a sheared pixel footprint in the analytic mode (FOOTPRINT_SLICE_CHOICES, default
+   * SHEAR_SLICES = 4; 1 turns slicing off). Like a texture's anisotropy: more is closer to the
+   * supersampled reference where the footprint is sheared (the twill's diagonal across a pixel),
+   * and costs up to that many times the filter's work there.
+   */
+  footprintSlices?: FootprintSlices;
 }
+
+export type FootprintSlices = (typeof FOOTPRINT_SLICE_CHOICES)[number];
 
 /** Version of the injected shader code; part of the program cache key. */
 const SHADER_VERSION = 'weft-fabric-1';
@@ -254,9 +263,10 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
   private _aaMode: AaMode = 'none';
   private _washBounds: UvBounds = { uMin: 0, uMax: 1, vMin: 0, vMax: 1 };
   private _debugView: DebugView = 'none';
+  private _footprintSlices: FootprintSlices = SHEAR_SLICES as FootprintSlices;
 
   constructor(parameters: WovenFabricMaterialParameters = {}) {
-    const { fabric, aaMode, debugView, ...standard } = parameters;
+    const { fabric, aaMode, debugView, footprintSlices, ...standard } = parameters;
     super();
     const params = assertParams({ ...defaultParams(), ...(fabric ?? {}) });
     this._fabric = params;
@@ -280,6 +290,22 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
     this.defines = { ...(this.defines ?? {}), USE_UV: '', WEFT_FABRIC: '' };
     this.aaMode = aaMode ?? 'none';
     this.debugView = debugView ?? 'none';
+    this.footprintSlices = footprintSlices ?? (SHEAR_SLICES as FootprintSlices);
+  }
+
+  /** Slices of a sheared footprint in the analytic mode (a define: one program per value). */
+  get footprintSlices(): FootprintSlices {
+    return this._footprintSlices;
+  }
+  set footprintSlices(n: FootprintSlices) {
+    if (!(FOOTPRINT_SLICE_CHOICES as readonly number[]).includes(n)) {
+      throw new RangeError(`WovenFabricMaterial: footprintSlices must be one of ${FOOTPRINT_SLICE_CHOICES.join(', ')}, got ${JSON.stringify(n)}`);
+    }
+    if (this.defines!.WEFT_SHEAR_SLICES !== n) {
+      this.defines!.WEFT_SHEAR_SLICES = n;
+      this.needsUpdate = true;
+    }
+    this._footprintSlices = n;
   }
 
   /** The anti-aliasing mode; setting it changes a define (one program per mode). */
@@ -395,7 +421,7 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
   }
 
   override customProgramCacheKey(): string {
-    return `${SHADER_VERSION}:${this._aaMode}:${this._debugView}:${this.wash ? 'wash' : ''}`;
+    return `${SHADER_VERSION}:${this._aaMode}:${this._debugView}:${this._footprintSlices}:${this.wash ? 'wash' : ''}`;
   }
 
   override copy(source: WovenFabricMaterial): this {
@@ -404,6 +430,7 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
       this.setFabric(source.fabric);
       this.aaMode = source.aaMode;
       this.debugView = source.debugView;
+      this.footprintSlices = source.footprintSlices;
       this.setWash(source.wash, source._washBounds);
     }
     return this;

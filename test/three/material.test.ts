@@ -125,4 +125,23 @@ describe('WovenFabricMaterial in Node', () => {
     a.dispose();
     b.dispose();
   });
+
+  it('slices sheared footprints 4 ways by default; footprintSlices is a define, validated and cloned', () => {
+    const m = new WovenFabricMaterial({ fabric: presets.denim, aaMode: 'analytic' });
+    expect(m.footprintSlices).toBe(4);
+    expect(m.defines!.WEFT_SHEAR_SLICES).toBe(4);
+    const key = m.customProgramCacheKey();
+    const version = m.version;
+    m.footprintSlices = 4;
+    expect(m.version).toBe(version); // no change, no rebuild
+    m.footprintSlices = 1;
+    expect(m.defines!.WEFT_SHEAR_SLICES).toBe(1);
+    expect(m.version).toBe(version + 1);
+    expect(m.customProgramCacheKey()).not.toBe(key);
+    expect(() => (m.footprintSlices = 3 as 4)).toThrow(/footprintSlices must be one of 1, 2, 4, got 3/);
+    expect(m.footprintSlices).toBe(1);
+    expect(m.clone().footprintSlices).toBe(1);
+    expect(new WovenFabricMaterial({ footprintSlices: 2 }).defines!.WEFT_SHEAR_SLICES).toBe(2);
+    m.dispose();
+  });
 });
