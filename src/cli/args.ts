@@ -5,11 +5,11 @@
 import { existsSync, readFileSync, statSync } from 'node:fs';
 import { basename, dirname, extname, resolve } from 'node:path';
 import { Command, CommanderError } from 'commander';
-import { findPreset, mergeParams, presetNames, type FabricParams } from '../model/index.ts';
+import { findPreset, FOOTPRINT_SLICE_CHOICES, mergeParams, presetNames, SHEAR_SLICES, type FabricParams } from '../model/index.ts';
 import { clothSideNames, distances as DISTANCES, garmentScenes, sceneNames as SCENES, type AnySceneName, type ClothSideName, type Distance, type SceneName } from '../three/scenes/index.ts';
 import { checkRenderInputs, inputFileProblem, loadRenderInputs, type RawRenderInputs, type RenderInputs } from './renderInputs.ts';
 
-import { aaModes, debugViews, type AaMode, type DebugView } from '../three/WovenFabricMaterial.ts';
+import { aaModes, debugViews, type AaMode, type DebugView, type FootprintSlices } from '../three/WovenFabricMaterial.ts';
 
 export { SCENES, DISTANCES, type SceneName, type Distance };
 
@@ -31,6 +31,7 @@ export const RENDER_DEFAULTS = Object.freeze({
   ssaa: 3,
   aa: 'analytic' as AaMode,
   debug: 'none' as DebugView,
+  slices: String(SHEAR_SLICES),
 });
 
 /** A render; `wash`, `garment` and `warnings` (RenderInputs) come from --wash, --wash-strength and --garment. */
@@ -54,6 +55,8 @@ export interface RenderRequest extends RenderInputs {
   aa: AaMode;
   /** The material's debug view. */
   debug: DebugView;
+  /** The material's footprintSlices (the analytic mode's slices of a sheared footprint). */
+  slices: FootprintSlices;
   /** Which faces of the cloth to draw; absent: the scene's own choice. */
   side?: ClothSideName;
   /** --params resolved against the working directory, when given. */
@@ -88,6 +91,7 @@ export interface RawRenderOptions extends RawRenderInputs {
   ssaa: string;
   aa: string;
   debug: string;
+  slices: string;
   side?: string;
 }
 
@@ -105,6 +109,7 @@ export function defineRenderOptions(cmd: Command): Command {
     .option('--distance <distance>', `camera distance: ${DISTANCES.join(', ')}`, RENDER_DEFAULTS.distance)
     .option('--ssaa <n>', `supersampling per axis, 1..${MAX_SSAA} (1 = the raw one-sample shader)`, String(RENDER_DEFAULTS.ssaa))
     .option('--aa <mode>', `the fabric's anti-aliasing: ${aaModes.join(', ')}`, RENDER_DEFAULTS.aa)
+    .option('--slices <n>', `analytic mode: slices of a sheared pixel footprint, ${FOOTPRINT_SLICE_CHOICES.join(', ')} (1 = off: faster, less exact where a twill's diagonal crosses a pixel)`, RENDER_DEFAULTS.slices)
     .option('--debug <view>', `debug view: ${debugViews.join(', ')} (lod: the LOD level / footprint per pixel)`, RENDER_DEFAULTS.debug)
     .option('--side <faces>', `faces of the cloth to draw: ${clothSideNames.join(', ')} (back faces show the cloth's back weave; default: double for jeans and garments, else front)`)
     .option('--wash <seed|file>', "a wash: an integer seed (procedural, over the scene's uv layout) or a PNG / JPEG wash map over the garment's uv range")
@@ -168,6 +173,10 @@ export function validateRenderOptions(raw: RawRenderOptions, opts: ParseRenderAr
   if (typeof aa !== 'string') return aa;
   const debug = oneOf('debug view', raw.debug, debugViews);
   if (typeof debug !== 'string') return debug;
+  const slices = Number(raw.slices);
+  if (!(FOOTPRINT_SLICE_CHOICES as readonly number[]).includes(slices) || !/^[0-9]+$/.test(raw.slices)) {
+    return { error: `${PREFIX}--slices must be one of ${FOOTPRINT_SLICE_CHOICES.join(', ')}, got "${raw.slices}"` };
+  }
   let side: ClothSideName | undefined;
   if (raw.side !== undefined) {
     const s = oneOf('side', raw.side, clothSideNames);
@@ -193,7 +202,7 @@ export function validateRenderOptions(raw: RawRenderOptions, opts: ParseRenderAr
     return { error: `${PREFIX}cannot write "${out}": directory "${dirname(out)}" does not exist` };
   }
 
-  const request: RenderRequest = { preset, scene, width, height, out, outPath, distance, ssaa, aa, debug, ...(side ? { side } : {}), fabric: base, ...inputs.inputs };
+  const request: RenderRequest = { preset, scene, width, height, out, outPath, distance, ssaa, aa, debug, slices: slices as FootprintSlices, ...(side ? { side } : {}), fabric: base, ...inputs.inputs };
   if (raw.params !== undefined) {
     const paramsPath = resolve(cwd, raw.params);
     const params = readParams(raw.params, paramsPath);

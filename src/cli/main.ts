@@ -78,7 +78,7 @@ export async function runRender(request: RenderRequest, io: CliIo = processIo): 
       height: request.height * n,
       scene: 'fabric',
       toneMapping: RENDER_TONE_MAPPING,
-      params: { fabric: request.fabric, scene: request.scene, distance: request.distance, aaMode: request.aa, debugView: request.debug, ...(request.side ? { side: request.side } : {}), ...pageInputs(request) },
+      params: { fabric: request.fabric, scene: request.scene, distance: request.distance, aaMode: request.aa, debugView: request.debug, footprintSlices: request.slices, ...(request.side ? { side: request.side } : {}), ...pageInputs(request) },
     });
     const png = n > 1 ? encodePng(downsampleSrgb(decodePng(result.pngBuffer), n)) : result.pngBuffer;
     await writeFile(request.outPath, png);

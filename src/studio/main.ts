@@ -11,6 +11,7 @@ import {
   presetNames,
   presets,
   generateWash,
+  FOOTPRINT_SLICE_CHOICES,
   type FabricParams,
   type NumberSpec,
   type PresetName,
@@ -18,7 +19,7 @@ import {
   type WashMap,
 } from '../model/index.ts';
 import { scaleWash, washFromPixels, washImageFormat, type WashPixels } from '../model/washImage.ts';
-import { aaModes, debugViews, WovenFabricMaterial, type AaMode, type DebugView } from '../three/WovenFabricMaterial.ts';
+import { aaModes, debugViews, WovenFabricMaterial, type AaMode, type DebugView, type FootprintSlices } from '../three/WovenFabricMaterial.ts';
 import { buildScene, clothSide, distances, garmentScenes, sceneNames, type AnySceneName, type Distance, type FabricScene } from '../three/scenes/index.ts';
 import { loadGarment } from '../three/garment.ts';
 import { buildGarmentScene, sceneWashLayout, washSizeFor, type WashLayout } from '../three/garmentScene.ts';
@@ -329,9 +330,11 @@ const aaLabels: Record<AaMode, string> = {
   analytic: 'Weft analytic (1 sample)',
 };
 fill($('aa'), aaModes, (v) => aaLabels[v as AaMode], material.aaMode);
+fill($('slices'), FOOTPRINT_SLICE_CHOICES.map(String), (v) => (v === '1' ? '1 (off)' : v), String(material.footprintSlices));
 fill($('debug'), debugViews, (v) => (v === 'lod' ? 'LOD level / footprint' : 'shaded'), material.debugView);
 // A define change: one shader compile per mode, then cached.
 $<HTMLSelectElement>('aa').addEventListener('change', (e) => (material.aaMode = (e.target as HTMLSelectElement).value as AaMode));
+$<HTMLSelectElement>('slices').addEventListener('change', (e) => (material.footprintSlices = Number((e.target as HTMLSelectElement).value) as FootprintSlices));
 $<HTMLSelectElement>('debug').addEventListener('change', (e) => (material.debugView = (e.target as HTMLSelectElement).value as DebugView));
 $<HTMLSelectElement>('preset').addEventListener('change', (e) => {
   state.preset = (e.target as HTMLSelectElement).value as PresetName;

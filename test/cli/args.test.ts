@@ -35,6 +35,7 @@ describe('parseRenderArgs', () => {
       ssaa: 3,
       aa: 'analytic',
       debug: 'none',
+      slices: 4,
       fabric: presets.denim,
     });
   });
@@ -57,6 +58,7 @@ describe('parseRenderArgs', () => {
       ssaa: 3,
       aa: 'analytic',
       debug: 'none',
+      slices: 4,
       fabric: { ...presets.redTwill, threadsPerUnitU: 40 },
     });
     expect((parse('--width', '8192', '--height', '8192', '--ssaa', '1') as RenderRequest).width).toBe(8192);
@@ -133,6 +135,13 @@ describe('parseRenderArgs', () => {
     expect(parse('--side', 'both')).toEqual({ error: 'weft render: unknown side "both"; choose one of front, back, double' });
     expect((parse('--side', 'double') as RenderRequest).side).toBe('double');
     expect((parse('--scene', 'jeans') as RenderRequest).side).toBeUndefined();
+  });
+
+  it('takes --slices 1, 2 or 4 (default 4) and rejects anything else', () => {
+    expect((parse() as RenderRequest).slices).toBe(4);
+    expect((parse('--slices', '1') as RenderRequest).slices).toBe(1);
+    expect(parse('--slices', '3')).toEqual({ error: 'weft render: --slices must be one of 1, 2, 4, got "3"' });
+    expect(parse('--slices', '2.0')).toEqual({ error: 'weft render: --slices must be one of 1, 2, 4, got "2.0"' });
   });
 
   it('rejects a bad --ssaa and a supersampled size over the limit', () => {

@@ -168,7 +168,7 @@ describe('weft bench quality --quick, end to end', () => {
   it('exits 0, reports progress on stderr, and writes every output', () => {
     expect(code, stderr).toBe(0);
     expect(stderr).toMatch(/estimated/);
-    expect(stderr).toMatch(/\[\d+\/60\] plane denim far analytic: rmse/);
+    expect(stderr).toMatch(new RegExp(`\\[\\d+/${QUALITY_MODES.length * 6}\\] plane denim far analytic: rmse`));
     for (const f of ['quality.json', 'quality.md', 'error-vs-distance.svg', 'grid-plane-denim.png', 'grid-drape-denim.png']) {
       expect(existsSync(join(out, f)), f).toBe(true);
     }

@@ -35,7 +35,7 @@ import { flicker, maskCount, maskRows, rmseOverMask, ssimOverMask, unpackMask, t
 import { errorVsDistanceSvg, qualityMarkdown } from './report.ts';
 
 /** The modes of quality.json, in MEASURE's order. */
-export const QUALITY_MODES = ['none', 'lod', 'prefilter', 'lod+prefilter', 'analytic', 'ssaa2', 'ssaa4', 'msaa', 'fxaa', 'smaa'] as const;
+export const QUALITY_MODES = ['none', 'lod', 'prefilter', 'lod+prefilter', 'analytic', 'analytic1', 'analytic+msaa', 'ssaa2', 'ssaa4', 'msaa', 'fxaa', 'smaa'] as const;
 export type QualityMode = (typeof QUALITY_MODES)[number];
 
 export const QUALITY_PRESETS: readonly PresetName[] = ['denim', 'redTwill', 'satin5', 'plain'];
@@ -44,7 +44,7 @@ export const QUALITY_PRESETS: readonly PresetName[] = ['denim', 'redTwill', 'sat
 export const BENCH_TONE_MAPPING = 'neutral' as const;
 
 /** The page variant that renders `mode`. */
-export function modeVariant(mode: QualityMode): Required<Pick<FabricVariant, 'aaMode' | 'ssaa' | 'post'>> {
+export function modeVariant(mode: QualityMode): Required<Pick<FabricVariant, 'aaMode' | 'ssaa' | 'post'>> & Pick<FabricVariant, 'footprintSlices'> {
   switch (mode) {
     case 'ssaa2':
       return { aaMode: 'none', ssaa: 2, post: 'none' };
@@ -54,6 +54,12 @@ export function modeVariant(mode: QualityMode): Required<Pick<FabricVariant, 'aa
     case 'fxaa':
     case 'smaa':
       return { aaMode: 'none', ssaa: 1, post: mode };
+    case 'analytic1':
+      // The analytic mode without slicing sheared footprints (footprintSlices 1).
+      return { aaMode: 'analytic', ssaa: 1, post: 'none', footprintSlices: 1 };
+    case 'analytic+msaa':
+      // One shading sample per pixel, four coverage samples: the silhouettes anti-aliased too.
+      return { aaMode: 'analytic', ssaa: 1, post: 'msaa' };
     default:
       return { aaMode: mode, ssaa: 1, post: 'none' };
   }
@@ -334,6 +340,8 @@ const GRID_LABEL: Record<QualityMode | 'reference', string> = {
   prefilter: 'prefilter',
   'lod+prefilter': 'lod+prefilter',
   analytic: 'analytic',
+  analytic1: 'analytic, 1 slice',
+  'analytic+msaa': 'analytic + msaa 4x',
   ssaa2: 'ssaa 2x2',
   ssaa4: 'ssaa 4x4',
   msaa: 'msaa 4x',

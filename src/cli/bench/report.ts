@@ -23,14 +23,15 @@ function goalLines(r: QualityReport): string[] {
   const o = r.options;
   const lines: string[] = [];
   const groups = o.scenes.flatMap((scene) => o.presets.map((preset) => ({ scene, preset })));
-  if (o.modes.includes('analytic') && o.modes.includes('ssaa4')) {
+  for (const mode of ['analytic', 'analytic+msaa', 'analytic1'] as const) {
+    if (!o.modes.includes(mode) || !o.modes.includes('ssaa4')) continue;
     const far = o.distances.filter((d) => d !== 'near');
     let ok = 0;
     let n = 0;
     const fails: string[] = [];
     for (const g of groups) {
       for (const d of far) {
-        const a = find(r.rows, g.scene, g.preset, d, 'analytic')?.rmse;
+        const a = find(r.rows, g.scene, g.preset, d, mode)?.rmse;
         const s = find(r.rows, g.scene, g.preset, d, 'ssaa4')?.rmse;
         if (a === null || a === undefined || s === null || s === undefined) continue;
         n++;
@@ -38,7 +39,7 @@ function goalLines(r: QualityReport): string[] {
         else fails.push(`${g.scene}/${g.preset}/${d}`);
       }
     }
-    lines.push(`- \`analytic\` RMSE below \`ssaa4\`'s at mid and far: ${ok} of ${n}${fails.length ? ` (not: ${fails.join(', ')})` : ''}`);
+    lines.push(`- \`${mode}\` RMSE below \`ssaa4\`'s at mid and far: ${ok} of ${n}${fails.length ? ` (not: ${fails.join(', ')})` : ''}`);
   }
   if (o.modes.includes('analytic') && o.modes.includes('none') && o.distances.includes('near')) {
     let ok = 0;
@@ -139,6 +140,8 @@ export const PALETTE: Record<QualityMode, string> = {
   prefilter: '#8c564b',
   'lod+prefilter': '#e377c2',
   analytic: '#2ca02c',
+  analytic1: '#8c6d31',
+  'analytic+msaa': '#98df8a',
   ssaa2: '#9ecae1',
   ssaa4: '#1f77b4',
   msaa: '#7f7f7f',

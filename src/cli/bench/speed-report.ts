@@ -17,6 +17,7 @@ const COLOURS: Readonly<Record<SpeedVariant, string>> = {
   'lod+prefilter': PALETTE['lod+prefilter'],
   lod: PALETTE.lod,
   analytic: PALETTE.analytic,
+  analytic1: PALETTE.analytic1,
   ssaa2: PALETTE.ssaa2,
   ssaa4: PALETTE.ssaa4,
 };
@@ -31,6 +32,7 @@ const LABELS: Readonly<Record<SpeedVariant, string>> = {
   'lod+prefilter': 'Weft lod + prefilter (seed, Table 1)',
   lod: 'Weft lod (seed, eq. 5)',
   analytic: 'Weft analytic',
+  analytic1: 'Weft analytic, 1 slice',
   ssaa2: 'ssaa 2 x 2 of none',
   ssaa4: 'ssaa 4 x 4 of none',
 };
@@ -72,9 +74,11 @@ function goalLines(run: SizeRun): string[] {
     const y = m(b);
     if (x !== null && y !== null && y > 0) lines.push(`- ${text(x / y)}`);
   };
-  check('analytic', 'standard', (r) => `\`analytic\` / \`standard\` = ${r.toFixed(2)} (goal: at most 1.5; ${r <= 1.5 ? 'met' : 'not met'})`);
-  check('analytic', 'physical', (r) => `\`analytic\` / \`physical\` = ${r.toFixed(2)} (goal: at most 1; ${r <= 1 ? 'met' : 'not met'})`);
-  check('prefilter', 'analytic', (r) => `\`prefilter\` (none + prefilter) / \`analytic\` = ${r.toFixed(2)} (goal: at least 4; ${r >= 4 ? 'met' : 'not met'})`);
+  for (const a of ['analytic', 'analytic1'] as const) {
+    check(a, 'standard', (r) => `\`${a}\` / \`standard\` = ${r.toFixed(2)} (goal: at most 1.5; ${r <= 1.5 ? 'met' : 'not met'})`);
+    check(a, 'physical', (r) => `\`${a}\` / \`physical\` = ${r.toFixed(2)} (goal: at most 1; ${r <= 1 ? 'met' : 'not met'})`);
+    check('prefilter', a, (r) => `\`prefilter\` (none + prefilter) / \`${a}\` = ${r.toFixed(2)} (goal: at least 4; ${r >= 4 ? 'met' : 'not met'})`);
+  }
   check('prefilter', 'lod+prefilter', (r) => `the seed's Table 1 pair: \`prefilter\` / \`lod+prefilter\` = ${r.toFixed(2)} (the seed measured 1.35; above 1: the LOD makes the prefilter cheaper)`);
   return lines;
 }

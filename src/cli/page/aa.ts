@@ -36,8 +36,8 @@ import { OutputPass } from 'three/examples/jsm/postprocessing/OutputPass.js';
 import { FullScreenQuad, Pass } from 'three/examples/jsm/postprocessing/Pass.js';
 import { ShaderPass } from 'three/examples/jsm/postprocessing/ShaderPass.js';
 import { SMAAPass } from 'three/examples/jsm/postprocessing/SMAAPass.js';
-import type { WovenFabricMaterial } from '../../three/WovenFabricMaterial.ts';
-import { validateParams, type FabricParams } from '../../model/index.ts';
+import type { FootprintSlices, WovenFabricMaterial } from '../../three/WovenFabricMaterial.ts';
+import { FOOTPRINT_SLICE_CHOICES, SHEAR_SLICES, validateParams, type FabricParams } from '../../model/index.ts';
 import {
   MAX_PAGE_SSAA,
   postAaModes,
@@ -560,6 +560,7 @@ export interface FabricAaScene {
 interface ResolvedVariant {
   aaMode: NonNullable<FabricRenderParams['aaMode']>;
   debugView: NonNullable<FabricRenderParams['debugView']>;
+  footprintSlices: FootprintSlices;
   aa: AaSettings;
   /** The variant's own fabric, validated; null: the scene's. */
   fabric: FabricParams | null;
@@ -579,6 +580,14 @@ function checkVariantFabric(fabric: unknown, where: string): FabricParams {
   return r.params;
 }
 
+function checkFootprintSlices(n: unknown, where: string): FootprintSlices {
+  if (n === undefined) return SHEAR_SLICES as FootprintSlices;
+  if (!(FOOTPRINT_SLICE_CHOICES as readonly unknown[]).includes(n)) {
+    throw new Error(`${where}.footprintSlices must be one of ${FOOTPRINT_SLICE_CHOICES.join(', ')}, got ${JSON.stringify(n)}`);
+  }
+  return n as FootprintSlices;
+}
+
 function resolveVariants(params: FabricRenderParams): ResolvedVariant[] {
   if (params.variants !== undefined && (!Array.isArray(params.variants) || params.variants.length === 0)) {
     throw new Error('params.variants must be a non-empty array');
@@ -589,6 +598,7 @@ function resolveVariants(params: FabricRenderParams): ResolvedVariant[] {
     return {
       aaMode: v.aaMode ?? params.aaMode ?? 'none',
       debugView: v.debugView ?? params.debugView ?? 'none',
+      footprintSlices: checkFootprintSlices(v.footprintSlices ?? params.footprintSlices, where),
       aa: checkAaSettings(v.ssaa ?? params.ssaa, v.post ?? params.post, where, v.ssao ?? params.ssao ?? false),
       fabric: v.fabric === undefined ? null : checkVariantFabric(v.fabric, where),
       cameras: v.cameras === undefined ? null : checkCameraPoses(v.cameras, `${where}.cameras`),
@@ -629,6 +639,7 @@ export async function renderFabricAa(s: FabricAaScene, params: FabricRenderParam
       const t0 = performance.now();
       material.aaMode = v.aaMode;
       material.debugView = v.debugView;
+      material.footprintSlices = v.footprintSlices;
       material.setFabric(v.fabric ?? sceneFabric);
       const key = `${v.aa.ssaa}:${v.aa.post}:${v.aa.ssao === true}`;
       let pipeline = pipelines.get(key);

@@ -115,6 +115,8 @@ export interface FabricRenderParams {
   environment?: boolean;
   /** The material's anti-aliasing mode (src/three/WovenFabricMaterial.ts aaModes; default 'none'). */
   aaMode?: 'none' | 'lod' | 'prefilter' | 'lod+prefilter' | 'analytic';
+  /** The material's footprintSlices: 1, 2 or 4 (default 4). */
+  footprintSlices?: number;
   /** The material's debug view (default 'none'). */
   debugView?: 'none' | 'lod';
   /**
@@ -186,6 +188,8 @@ export interface CameraPoseJson {
 export interface FabricVariant {
   aaMode?: FabricRenderParams['aaMode'];
   debugView?: FabricRenderParams['debugView'];
+  /** The material's footprintSlices (1, 2 or 4; default the material's, 4). */
+  footprintSlices?: number;
   ssaa?: number;
   post?: PostAaMode;
   ssao?: boolean;

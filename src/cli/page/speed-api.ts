@@ -8,7 +8,7 @@
  * instead, the material's anti-aliasing modes (one sample per pixel; `prefilter` is the seed's
  * "none + prefilter"), and N x N supersampling of `none` through the page's accumulation (aa.ts).
  */
-export const SPEED_VARIANTS = ['basic', 'lambert', 'standard', 'physical', 'none', 'prefilter', 'lod+prefilter', 'lod', 'analytic', 'ssaa2', 'ssaa4'] as const;
+export const SPEED_VARIANTS = ['basic', 'lambert', 'standard', 'physical', 'none', 'prefilter', 'lod+prefilter', 'lod', 'analytic', 'analytic1', 'ssaa2', 'ssaa4'] as const;
 export type SpeedVariant = (typeof SPEED_VARIANTS)[number];
 
 /** What `window.weftSpeed.setup()` builds: one scene, every variant's material compiled and warmed. */

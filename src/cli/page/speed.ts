@@ -10,10 +10,10 @@
  * the scene, its lights, box and floor; only the cloth's material changes.
  */
 import * as THREE from 'three';
-import { assertParams, hexToLinear, type FabricParams } from '../../model/index.ts';
+import { assertParams, hexToLinear, SHEAR_SLICES, type FabricParams } from '../../model/index.ts';
 import { iblRoughness } from '../../three/fabricUniforms.ts';
 import { buildScene, createDrapeGeometry, drapeSegmentsForTriangles, type FabricScene } from '../../three/scenes/index.ts';
-import { aaModes, WovenFabricMaterial, type AaMode } from '../../three/WovenFabricMaterial.ts';
+import { aaModes, WovenFabricMaterial, type AaMode, type FootprintSlices } from '../../three/WovenFabricMaterial.ts';
 import { AaPipeline, renderCoverageMask } from './aa.ts';
 import { captureFrame } from './gpu-capture.ts';
 import { countPrograms } from './render.ts';
@@ -78,7 +78,13 @@ function baselineMaterial(name: 'basic' | 'lambert' | 'standard' | 'physical', f
 }
 
 function weftMode(name: SpeedVariant): AaMode | null {
+  if (name === 'analytic1') return 'analytic';
   return (aaModes as readonly string[]).includes(name) ? (name as AaMode) : null;
+}
+
+/** The material's footprintSlices for a variant: `analytic1` is the analytic mode without slicing. */
+function slicesOf(name: SpeedVariant): FootprintSlices {
+  return name === 'analytic1' ? 1 : (SHEAR_SLICES as FootprintSlices);
 }
 
 function ssaaOf(name: SpeedVariant): number {
@@ -138,12 +144,12 @@ export function installSpeedApi(renderer: THREE.WebGLRenderer): void {
   /** One material per Weft mode and per baseline; the ssaa variants reuse `none`'s. */
   function makeRunners(s: SpeedSetup, fabric: FabricParams, built: FabricScene, materials: THREE.Material[], pipelines: AaPipeline[]): VariantRunner[] {
     const { scene, camera, mesh } = built;
-    const weft = new Map<AaMode, WovenFabricMaterial>();
-    const weftMaterial = (mode: AaMode): WovenFabricMaterial => {
-      let m = weft.get(mode);
+    const weft = new Map<string, WovenFabricMaterial>();
+    const weftMaterial = (mode: AaMode, footprintSlices: FootprintSlices): WovenFabricMaterial => {
+      let m = weft.get(`${mode}:${footprintSlices}`);
       if (!m) {
-        m = new WovenFabricMaterial({ fabric, aaMode: mode });
-        weft.set(mode, m);
+        m = new WovenFabricMaterial({ fabric, aaMode: mode, footprintSlices });
+        weft.set(`${mode}:${footprintSlices}`, m);
         materials.push(m);
       }
       return m;
@@ -152,7 +158,7 @@ export function installSpeedApi(renderer: THREE.WebGLRenderer): void {
       const n = ssaaOf(name);
       const mode = n > 1 ? 'none' : weftMode(name);
       let material: THREE.Material;
-      if (mode) material = weftMaterial(mode);
+      if (mode) material = weftMaterial(mode, slicesOf(name));
       else {
         material = baselineMaterial(name as 'basic' | 'lambert' | 'standard' | 'physical', fabric);
         materials.push(material);
