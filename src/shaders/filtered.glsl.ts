@@ -539,22 +539,18 @@ void filteredPixel(FabricParams p, highp usampler2D weave, highp usampler2D sat,
     if (s + 1 >= sl.end) break;
   }
   // The cell level, once: the noise of the yarns under the whole footprint (warp ends along u,
-  // weft picks along v), the slices' mixtures. A loop of two (warp, weft) where the cell level
-  // has weight, none elsewhere (a loop body runs once on a quad that needs none, two statements
-  // would run twice).
+  // weft picks along v), the slices' mixtures.
   vec2 box = footprintBox(tpu, dUVdx, dUVdy);
-  int cellEntries = warpW + weftW > 0.0 ? 2 : 0;
-  for (int k = 0; k < cellEntries; k++) {
-    bool warp = k == 0;
-    float centre = warp ? uv.x * tpu.x : uv.y * tpu.y;
-    float halfSide = 0.5 * (warp ? box.x : box.y);
-    float brightness = boxYarnBrightness(noiseSums, p.noiseAmount, centre - halfSide, centre + halfSide, warp);
-    float w = warp ? warpW : weftW;
-    vec4 m = (warp ? warpM : weftM) / max(w, 1e-30);
-    vec4 saws = vec4(m.x, max(m.y - m.x * m.x, 0.0), m.z, max(m.w - m.z * m.z, 0.0));
-    takeEntry(stripYarn(p, warp, false, 0.0, 0.0, brightness, w, saws, vec3(-1.0)));
-    if (k + 1 >= cellEntries) break;
-  }
+  vec2 U = uv.x * tpu.x + vec2(-0.5, 0.5) * box.x;
+  vec2 V = uv.y * tpu.y + vec2(-0.5, 0.5) * box.y;
+  float warpBrightness = boxYarnBrightness(noiseSums, p.noiseAmount, U.x, U.y, true);
+  float weftBrightness = boxYarnBrightness(noiseSums, p.noiseAmount, V.x, V.y, false);
+  vec4 wm = warpM / max(warpW, 1e-30);
+  vec4 fm = weftM / max(weftW, 1e-30);
+  vec4 warpSaws = vec4(wm.x, max(wm.y - wm.x * wm.x, 0.0), wm.z, max(wm.w - wm.z * wm.z, 0.0));
+  vec4 weftSaws = vec4(fm.x, max(fm.y - fm.x * fm.x, 0.0), fm.z, max(fm.w - fm.z * fm.z, 0.0));
+  takeEntry(stripYarn(p, true, false, 0.0, 0.0, warpBrightness, warpW, warpSaws, vec3(-1.0)));
+  takeEntry(stripYarn(p, false, false, 0.0, 0.0, weftBrightness, weftW, weftSaws, vec3(-1.0)));
 }
 
 // The entries' weighted means of normal, colours and occlusion (for image-based light).
