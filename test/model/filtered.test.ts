@@ -83,13 +83,13 @@ describe("Weft's analytic prefilter (evaluateFabricFiltered)", () => {
 
   /**
    * Stated tolerances (relative, of the brightest channel) against the brute-force box average:
-   *  - footprints of several cells (the cell level): TOLERANCE_CELLS. Measured worst: 2.6 % denim,
+   *  - footprints of several cells (the cell level): TOLERANCE_CELLS. Measured worst: 2.5 % denim,
    *    5.6 % red twill and plain, 6.2 % satin. The diffuse is integrated over the slope spread with
    *    the quadrature clipped to the horizon; the specular is the lobe convolved with the uniform
    *    spread (erf), evaluated at the normal its light comes from; the crimp is a mixture of flat
    *    float and ramps.
    *  - footprints under a cell (the yarn level, 2 x 2 cells exactly): TOLERANCE_YARNS. Measured
-   *    worst 18.6 % (satin at 0.7 cells, near the mirror direction, where the box covers part of a
+   *    worst 16.1 % (denim at 0.3 cells, near the mirror direction, where the box covers part of a
    *    narrow highlight and the rest of the yarn's spread is summarised by its variance).
    */
   const TOLERANCE_CELLS = 0.08;
