@@ -5,7 +5,7 @@
 import { existsSync, readFileSync, statSync } from 'node:fs';
 import { basename, dirname, extname, resolve } from 'node:path';
 import { Command, CommanderError } from 'commander';
-import { findPreset, FOOTPRINT_SLICE_CHOICES, mergeParams, presetNames, SHEAR_SLICES, type FabricParams } from '../model/index.ts';
+import { findPreset, FOOTPRINT_SLICE_CHOICES, isFootprintSlices, mergeParams, presetNames, SHEAR_SLICES, type FabricParams } from '../model/index.ts';
 import { clothSideNames, distances as DISTANCES, garmentScenes, sceneNames as SCENES, type AnySceneName, type ClothSideName, type Distance, type SceneName } from '../three/scenes/index.ts';
 import { checkRenderInputs, inputFileProblem, loadRenderInputs, type RawRenderInputs, type RenderInputs } from './renderInputs.ts';
 
@@ -174,7 +174,7 @@ export function validateRenderOptions(raw: RawRenderOptions, opts: ParseRenderAr
   const debug = oneOf('debug view', raw.debug, debugViews);
   if (typeof debug !== 'string') return debug;
   const slices = Number(raw.slices);
-  if (!(FOOTPRINT_SLICE_CHOICES as readonly number[]).includes(slices) || !/^[0-9]+$/.test(raw.slices)) {
+  if (!isFootprintSlices(slices) || !/^[0-9]+$/.test(raw.slices)) {
     return { error: `${PREFIX}--slices must be one of ${FOOTPRINT_SLICE_CHOICES.join(', ')}, got "${raw.slices}"` };
   }
   let side: ClothSideName | undefined;
@@ -202,7 +202,7 @@ export function validateRenderOptions(raw: RawRenderOptions, opts: ParseRenderAr
     return { error: `${PREFIX}cannot write "${out}": directory "${dirname(out)}" does not exist` };
   }
 
-  const request: RenderRequest = { preset, scene, width, height, out, outPath, distance, ssaa, aa, debug, slices: slices as FootprintSlices, ...(side ? { side } : {}), fabric: base, ...inputs.inputs };
+  const request: RenderRequest = { preset, scene, width, height, out, outPath, distance, ssaa, aa, debug, slices, ...(side ? { side } : {}), fabric: base, ...inputs.inputs };
   if (raw.params !== undefined) {
     const paramsPath = resolve(cwd, raw.params);
     const params = readParams(raw.params, paramsPath);

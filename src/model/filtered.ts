@@ -565,7 +565,7 @@ export function stripRamp(f: PreparedFabric, crossingWarp: boolean, line: number
  * weft pick) and the slope of a crimp ramp (yarnCrimp (2 x - 1) at x = fract of the along
  * coordinate, stripRamp) are this sawtooth along their axis; over whole yarns its mean is 0 and
  * its variance 1/3, over a box that ends part way through a yarn they are not, and the end yarns
- * tilt the mean normal (docs/MODEL.md item 24).
+ * tilt the mean normal (docs/MODEL.md item 26).
  */
 export interface BoxSaws {
   u: [mean: number, variance: number];
@@ -685,7 +685,15 @@ export function stripYarns(f: PreparedFabric, box: readonly [number, number, num
  *    pixel takes both slicings, weighted, at twice the cost.
  * A footprint without shear stays one box.
  */
-export const SHEAR_SLICES = 4;
+/** Slices per side the material may take (its footprintSlices option; 1 turns slicing off). */
+export const FOOTPRINT_SLICE_CHOICES = [1, 2, 4] as const;
+export type FootprintSlices = (typeof FOOTPRINT_SLICE_CHOICES)[number];
+
+export function isFootprintSlices(n: unknown): n is FootprintSlices {
+  return (FOOTPRINT_SLICE_CHOICES as readonly unknown[]).includes(n);
+}
+
+export const SHEAR_SLICES: FootprintSlices = 4;
 export const SHEAR_START = 0.2;
 export const SHEAR_END = 0.5;
 export const SLICE_SIDE_BLEND = 0.1;
@@ -704,9 +712,6 @@ export interface FootprintSlicing {
   first: number;
   end: number;
 }
-
-/** Slices per side the material may take (its footprintSlices option; 1 turns slicing off). */
-export const FOOTPRINT_SLICE_CHOICES = [1, 2, 4] as const;
 
 export function footprintSlicing(threadsPerUnit: readonly [number, number], fp: Footprint, slices: number = SHEAR_SLICES): FootprintSlicing {
   const a: [number, number] = [fp.dUVdx[0] * threadsPerUnit[0], fp.dUVdx[1] * threadsPerUnit[1]];
@@ -900,7 +905,11 @@ export function normalMassExp(a: number, b: number, ea: number, eb: number): num
  * SHEAR_SLICES) 4 yarn-level cells of one lobe each and 2 strips with two entries of up to two
  * lobes (flat part and crimp ramps) each; and the cell level's two entries of up to two lobes.
  */
-export const MAX_FILTERED_LOBES = 2 * 12 * Math.max(...FOOTPRINT_SLICE_CHOICES) + 4;
+export function maxFilteredLobes(slices: number): number {
+  return (slices > 1 ? 2 * slices : 1) * 12 + 4;
+}
+
+export const MAX_FILTERED_LOBES = maxFilteredLobes(Math.max(...FOOTPRINT_SLICE_CHOICES));
 
 /** Upper bound of uniformLobe's ratio (reached on the shoulders of a wide spread, about 1.6). */
 export const MAX_LOBE_RATIO = 4;

@@ -5,7 +5,8 @@
 import {
   CELL_LEVEL_END,
   CELL_LEVEL_START,
-  MAX_FILTERED_LOBES,
+  FOOTPRINT_SLICE_CHOICES,
+  maxFilteredLobes,
   MAX_LOBE_RATIO,
   LOD_TEXELS_PER_CELL,
   NOISE_PREFIX_WIDTH,
@@ -227,11 +228,8 @@ struct FilteredDiffuse {
   vec3 kd;
 };
 
-// MAX_FILTERED_LOBES (${MAX_FILTERED_LOBES}) for the slices compiled in.
-#if WEFT_SHEAR_SLICES > 1
-#define MAX_FILTERED_LOBES (24 * WEFT_SHEAR_SLICES + 4)
-#else
-#define MAX_FILTERED_LOBES 16
+// maxFilteredLobes for the slices compiled in.
+${FOOTPRINT_SLICE_CHOICES.map((n, i) => `#${i ? 'elif' : 'if'} WEFT_SHEAR_SLICES == ${n}\n#define MAX_FILTERED_LOBES ${maxFilteredLobes(n)}`).join('\n')}
 #endif
 
 struct FilteredPixel {
@@ -457,6 +455,13 @@ vec4 footprintSlice(FootprintSlicing sl, int s, out float weight) {
   return vec4(t * sl.spread * cut, length(vec2(ha * sl.a.x, hb * sl.b.x)), length(vec2(ha * sl.a.y, hb * sl.b.y)));
 }
 
+// SawMixture.saws(): boxSaws from moments m (mean and mean square along u in .xy, along v in
+// .zw) summed with total weight w.
+vec4 sawMixture(vec4 m, float w) {
+  vec4 a = m / max(w, 1e-30);
+  return vec4(a.x, max(a.y - a.x * a.x, 0.0), a.z, max(a.w - a.z * a.z, 0.0));
+}
+
 void filteredPixel(FabricParams p, highp usampler2D weave, highp usampler2D sat, highp sampler2D noiseSums, highp sampler2D crimpEnds, vec2 uv, vec2 dUVdx, vec2 dUVdy) {
   vec2 tpu = p.threadsPerUnit;
   FootprintSlicing sl = footprintSlicing(tpu, dUVdx, dUVdy);
@@ -545,12 +550,8 @@ void filteredPixel(FabricParams p, highp usampler2D weave, highp usampler2D sat,
   vec2 V = uv.y * tpu.y + vec2(-0.5, 0.5) * box.y;
   float warpBrightness = boxYarnBrightness(noiseSums, p.noiseAmount, U.x, U.y, true);
   float weftBrightness = boxYarnBrightness(noiseSums, p.noiseAmount, V.x, V.y, false);
-  vec4 wm = warpM / max(warpW, 1e-30);
-  vec4 fm = weftM / max(weftW, 1e-30);
-  vec4 warpSaws = vec4(wm.x, max(wm.y - wm.x * wm.x, 0.0), wm.z, max(wm.w - wm.z * wm.z, 0.0));
-  vec4 weftSaws = vec4(fm.x, max(fm.y - fm.x * fm.x, 0.0), fm.z, max(fm.w - fm.z * fm.z, 0.0));
-  takeEntry(stripYarn(p, true, false, 0.0, 0.0, warpBrightness, warpW, warpSaws, vec3(-1.0)));
-  takeEntry(stripYarn(p, false, false, 0.0, 0.0, weftBrightness, weftW, weftSaws, vec3(-1.0)));
+  takeEntry(stripYarn(p, true, false, 0.0, 0.0, warpBrightness, warpW, sawMixture(warpM, warpW), vec3(-1.0)));
+  takeEntry(stripYarn(p, false, false, 0.0, 0.0, weftBrightness, weftW, sawMixture(weftM, weftW), vec3(-1.0)));
 }
 
 // The entries' weighted means of normal, colours and occlusion (for image-based light).

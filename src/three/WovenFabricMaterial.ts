@@ -14,7 +14,7 @@
 //
 // Every fabric parameter is a uniform (or the weave texture): changing one never recompiles.
 import * as THREE from 'three';
-import { assertParams, defaultParams, FOOTPRINT_SLICE_CHOICES, mergeParams, SHEAR_SLICES, type FabricParams, type UvBounds } from '../model/index.ts';
+import { assertParams, defaultParams, FOOTPRINT_SLICE_CHOICES, isFootprintSlices, mergeParams, SHEAR_SLICES, type FabricParams, type FootprintSlices, type UvBounds } from '../model/index.ts';
 import { fabricGlsl } from '../shaders/index.ts';
 import {
   createFabricUniformStruct,
@@ -240,7 +240,7 @@ export interface WovenFabricMaterialParameters extends THREE.MeshStandardMateria
   footprintSlices?: FootprintSlices;
 }
 
-export type FootprintSlices = (typeof FOOTPRINT_SLICE_CHOICES)[number];
+export type { FootprintSlices };
 
 /** Version of the injected shader code; part of the program cache key. */
 const SHADER_VERSION = 'weft-fabric-1';
@@ -263,7 +263,7 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
   private _aaMode: AaMode = 'none';
   private _washBounds: UvBounds = { uMin: 0, uMax: 1, vMin: 0, vMax: 1 };
   private _debugView: DebugView = 'none';
-  private _footprintSlices: FootprintSlices = SHEAR_SLICES as FootprintSlices;
+  private _footprintSlices: FootprintSlices = SHEAR_SLICES;
 
   constructor(parameters: WovenFabricMaterialParameters = {}) {
     const { fabric, aaMode, debugView, footprintSlices, ...standard } = parameters;
@@ -290,7 +290,7 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
     this.defines = { ...(this.defines ?? {}), USE_UV: '', WEFT_FABRIC: '' };
     this.aaMode = aaMode ?? 'none';
     this.debugView = debugView ?? 'none';
-    this.footprintSlices = footprintSlices ?? (SHEAR_SLICES as FootprintSlices);
+    this.footprintSlices = footprintSlices ?? SHEAR_SLICES;
   }
 
   /** Slices of a sheared footprint in the analytic mode (a define: one program per value). */
@@ -298,7 +298,7 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
     return this._footprintSlices;
   }
   set footprintSlices(n: FootprintSlices) {
-    if (!(FOOTPRINT_SLICE_CHOICES as readonly number[]).includes(n)) {
+    if (!isFootprintSlices(n)) {
       throw new RangeError(`WovenFabricMaterial: footprintSlices must be one of ${FOOTPRINT_SLICE_CHOICES.join(', ')}, got ${JSON.stringify(n)}`);
     }
     if (this.defines!.WEFT_SHEAR_SLICES !== n) {

@@ -37,7 +37,7 @@ import { FullScreenQuad, Pass } from 'three/examples/jsm/postprocessing/Pass.js'
 import { ShaderPass } from 'three/examples/jsm/postprocessing/ShaderPass.js';
 import { SMAAPass } from 'three/examples/jsm/postprocessing/SMAAPass.js';
 import type { FootprintSlices, WovenFabricMaterial } from '../../three/WovenFabricMaterial.ts';
-import { FOOTPRINT_SLICE_CHOICES, SHEAR_SLICES, validateParams, type FabricParams } from '../../model/index.ts';
+import { FOOTPRINT_SLICE_CHOICES, isFootprintSlices, SHEAR_SLICES, validateParams, type FabricParams } from '../../model/index.ts';
 import {
   MAX_PAGE_SSAA,
   postAaModes,
@@ -581,11 +581,9 @@ function checkVariantFabric(fabric: unknown, where: string): FabricParams {
 }
 
 function checkFootprintSlices(n: unknown, where: string): FootprintSlices {
-  if (n === undefined) return SHEAR_SLICES as FootprintSlices;
-  if (!(FOOTPRINT_SLICE_CHOICES as readonly unknown[]).includes(n)) {
-    throw new Error(`${where}.footprintSlices must be one of ${FOOTPRINT_SLICE_CHOICES.join(', ')}, got ${JSON.stringify(n)}`);
-  }
-  return n as FootprintSlices;
+  if (n === undefined) return SHEAR_SLICES;
+  if (!isFootprintSlices(n)) throw new Error(`${where}.footprintSlices must be one of ${FOOTPRINT_SLICE_CHOICES.join(', ')}, got ${JSON.stringify(n)}`);
+  return n;
 }
 
 function resolveVariants(params: FabricRenderParams): ResolvedVariant[] {

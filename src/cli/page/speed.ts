@@ -84,7 +84,7 @@ function weftMode(name: SpeedVariant): AaMode | null {
 
 /** The material's footprintSlices for a variant: `analytic1` is the analytic mode without slicing. */
 function slicesOf(name: SpeedVariant): FootprintSlices {
-  return name === 'analytic1' ? 1 : (SHEAR_SLICES as FootprintSlices);
+  return name === 'analytic1' ? 1 : SHEAR_SLICES;
 }
 
 function ssaaOf(name: SpeedVariant): number {
