@@ -293,6 +293,19 @@ export const CELL_LEVEL_START = 0.5;
 export const CELL_LEVEL_END = 1.0;
 
 /**
+ * The strip level's strips run along the footprint box's long axis, which swaps where the box is
+ * square: the strips' weight fades out (to the cell level) as the box's long-to-short ratio falls
+ * from STRIP_ASPECT_FULL to 1, so the swap is invisible.
+ */
+export const STRIP_ASPECT_FULL = 1.5;
+
+/** The strip level's share of the strip weight for a box of sides su, sv (STRIP_ASPECT_FULL). */
+export function stripAspect(su: number, sv: number): number {
+  const lo = Math.min(su, sv);
+  return lo > 0 ? smoothstep(1, STRIP_ASPECT_FULL, Math.max(su, sv) / lo) : 1;
+}
+
+/**
  * Running sums of Kang's per-yarn noise over one period, centred (noise - 1/2, so the sums stay
  * near zero and keep float32 precision on the GPU): entry k of row t (0 warp, 1 weft) is
  * sum_{j < k} (yarnNoise(j) - 1/2). `totals` is the sum over the whole period. Laid out as a
@@ -489,34 +502,68 @@ export function filteredYarn(f: PreparedFabric, uv: readonly [number, number], b
   const hi = Math.min(1, x + 0.5 * bX);
   const sigmaMean = lo + hi - 1;
   const sigmaVar = ((2 * (hi - lo)) ** 2) / 12;
+  // The crimp over the box's extent along the float: a mixture of the flat middle and the ramps.
   const crimp = s.floatEndless ? 0 : p.yarnCrimp;
-  const crimpMean = crimpSlope(s.sigmaAlong, s.floatLength, crimp);
-  // The crimp ramp rises by yarnCrimp over half a cell: slope 2 yarnCrimp per cell where it ramps.
-  const inRamp = crimpMean !== 0 ? 1 : 0;
-  const crimpVar = inRamp * ((2 * crimp * Math.min(bA, 0.5)) ** 2) / 12;
-  const alongMean = p.fibreCurvature * sawMean + crimpMean;
-  const alongVar = p.fibreCurvature * p.fibreCurvature * sawVar + crimpVar;
+  const t = 0.5 * (s.sigmaAlong + 1) * s.floatLength;
+  const [rampShare, rampSlope, crimpVar] = crimpOverRange(t - 0.5 * bA, t + 0.5 * bA, s.floatLength, crimp);
+  const fibreMean = p.fibreCurvature * sawMean;
+  const fibreVar = p.fibreCurvature * p.fibreCurvature * sawVar;
   const acrossMean = p.yarnCurvature * sigmaMean;
   const acrossVar = p.yarnCurvature * p.yarnCurvature * sigmaVar;
-  const slope: [number, number] = s.warpUp ? [acrossMean, alongMean] : [alongMean, acrossMean];
+  const slope: [number, number] = s.warpUp ? [acrossMean, fibreMean] : [fibreMean, acrossMean];
   const N = perturbedNormal(slope[0], slope[1]);
+  const rampN = s.warpUp ? perturbedNormal(slope[0], slope[1] + rampSlope) : perturbedNormal(slope[0] + rampSlope, slope[1]);
   const { kd, ks } = yarnColors(f, s);
   return {
     weight,
     warpUp: s.warpUp,
     slope,
-    varAlong: alongVar,
+    varAlong: fibreVar,
     varAcross: acrossVar,
-    rampShare: 0,
-    varRamp: alongVar,
-    rampSlope: 0,
+    rampShare,
+    varRamp: fibreVar + crimpVar,
+    rampSlope,
     N,
-    nu: widenExponent(p.exponentAlong, alongVar),
+    nu: widenExponent(p.exponentAlong, fibreVar),
     nv: widenExponent(p.exponentAcross, acrossVar),
     kd,
     ks,
-    occlusion: meanOcclusion(N[2], alongVar + acrossVar),
+    occlusion: meanOcclusion((1 - rampShare) * N[2] + rampShare * rampN[2], fibreVar + rampShare * crimpVar + acrossVar),
   };
+}
+
+/**
+ * The crimp (crimpSlope) over the part [t0, t1] of a float L cells long, t in cells from the
+ * float's start: the share of the part on the ramps (the first and last half cell, where the
+ * slope runs linearly from -c to 0 and from 0 to c), the ramps' mean slope there and its
+ * variance, exact. A part of zero length is the point's slope (share 1 on a ramp, 0 off it).
+ */
+export function crimpOverRange(t0: number, t1: number, L: number, c: number): [share: number, mean: number, variance: number] {
+  if (c === 0) return [0, 0, 0];
+  const lo = Math.max(Math.min(t0, t1), 0);
+  const hi = Math.min(Math.max(t0, t1), L);
+  if (!(hi - lo > 1e-9)) {
+    const x = Math.min(Math.max(0.5 * (t0 + t1), 0), L);
+    const slope = crimpSlope((2 * x) / L - 1, L, c);
+    return slope !== 0 ? [1, slope, 0] : [0, 0, 0];
+  }
+  let len = 0;
+  let m1 = 0;
+  let m2 = 0;
+  // The ramps: [0, 1/2] with slope c (2 t - 1), [L - 1/2, L] with c (2 t - 2 L + 1) (one line when L = 1).
+  for (const [p0, p1, b] of [[0, Math.min(0.5, 0.5 * L), -c], [Math.max(L - 0.5, 0.5 * L), L, c * (1 - 2 * L)]]) {
+    const a = Math.max(lo, p0);
+    const z = Math.min(hi, p1);
+    if (!(z > a)) continue;
+    const l = z - a;
+    const mean = c * (a + z) + b;
+    len += l;
+    m1 += l * mean;
+    m2 += l * (mean * mean + ((2 * c * l) ** 2) / 12);
+  }
+  if (!(len > 0)) return [0, 0, 0];
+  const mean = m1 / len;
+  return [len / (hi - lo), mean, Math.max(m2 / len - mean * mean, 0)];
 }
 
 /**
@@ -633,29 +680,38 @@ export function stripYarn(
 
 /**
  * The strip level, for a footprint much longer along one axis than the other (a cloth seen at a
- * grazing angle): the box is cut at the cell boundary on its short axis into at most two strips,
+ * grazing angle): the box is cut at the cell boundaries on its short axis into at most MAX_STRIPS strips,
  * each one yarn wide and many yarns long. In each, the type whose yarns run along the strip (the
  * warp in a column, the weft in a row) keeps its across-yarn detail and its own yarn's colour;
- * the other type is averaged over the strip like the cell level; the coverage of each is exact
- * (summed-area table over the strip).
+ * the other type is averaged over the strip like the cell level. A strip's share of the pixel
+ * and its coverage (exact, summed-area table) are those of the footprint's slices' parts in it
+ * (one slice, the box itself, by default).
  */
-export function stripYarns(f: PreparedFabric, box: readonly [number, number, number, number], shortIsU: boolean, weight: number, saws: BoxSaws): FilteredYarn[] {
+export function stripYarns(
+  f: PreparedFabric, box: readonly [number, number, number, number], shortIsU: boolean, weight: number,
+  slices: readonly SliceBox[] = [{ box, weight: 1 }],
+): FilteredYarn[] {
   const p = f.params;
   const st = fabricStatistics(p);
   const [U0, V0, U1, V1] = box;
   const lo = shortIsU ? U0 : V0;
   const hi = shortIsU ? U1 : V1;
-  const k = Math.floor(hi);
-  const cuts = k > lo && k < hi ? [lo, k, hi] : [lo, hi];
+  // Cut at the cell boundaries: up to MAX_STRIPS strips.
+  const cuts = [lo];
+  for (let k = Math.floor(lo) + 1; k < hi && cuts.length < MAX_STRIPS; k++) cuts.push(k);
+  cuts.push(hi);
   const table = noisePrefixTable();
   const out: FilteredYarn[] = [];
   for (let c = 0; c + 1 < cuts.length; c++) {
     const a = cuts[c];
     const b = cuts[c + 1];
-    const w = weight * (hi > lo ? (b - a) / (hi - lo) : 1);
-    const warp = shortIsU
-      ? warpCoverageInBox(st.sat, f.table.width, f.table.height, a, V0, b, V1)
-      : warpCoverageInBox(st.sat, f.table.width, f.table.height, U0, a, U1, b);
+    // The strip's share of the footprint, its warp coverage and its parts' box, from the slices' parts in it.
+    const strip = sliceParts(slices, shortIsU ? [a, V0, b, V1] : [U0, a, U1, b], { sat: st.sat, W: f.table.width, H: f.table.height });
+    const w = strip.weight;
+    if (!(w > 0)) continue;
+    const warp = strip.warp;
+    const [p0, q0, p1, q1] = strip.box;
+    const partSaws = boxSaws(0.5 * (p0 + p1), 0.5 * (q0 + q1), p1 - p0, q1 - q0);
     // The resolved type: the warp end of a column (shortIsU) or the weft pick of a row.
     const resolvedWarp = shortIsU;
     const own = yarnBrightness(p.noiseAmount, Math.floor(0.5 * (a + b)), resolvedWarp);
@@ -663,10 +719,10 @@ export function stripYarns(f: PreparedFabric, box: readonly [number, number, num
       ? boxYarnBrightness(table, p.noiseAmount, V0, V1, false)
       : boxYarnBrightness(table, p.noiseAmount, U0, U1, true);
     const ownShare = resolvedWarp ? warp : 1 - warp;
-    if (ownShare > 0) out.push(stripYarn(f, resolvedWarp, true, a, b, own, w * ownShare, saws));
+    if (ownShare > 0) out.push(stripYarn(f, resolvedWarp, true, shortIsU ? p0 : q0, shortIsU ? p1 : q1, own, weight * w * ownShare, partSaws));
     const line = Math.floor(0.5 * (a + b));
     const ramp = stripRamp(f, !resolvedWarp, line, a - line, b - line);
-    if (ownShare < 1) out.push(stripYarn(f, !resolvedWarp, false, 0, 0, other, w * (1 - ownShare), saws, ramp));
+    if (ownShare < 1) out.push(stripYarn(f, !resolvedWarp, false, 0, 0, other, weight * w * (1 - ownShare), partSaws, ramp));
   }
   return out;
 }
@@ -756,6 +812,100 @@ export function footprintSlice(sl: FootprintSlicing, s: number): FootprintSlice 
   };
 }
 
+/** A slice as a box in cells, [u0, v0, u1, v1], with its share of the pixel. */
+export interface SliceBox {
+  box: readonly [number, number, number, number];
+  weight: number;
+}
+
+/** The slicing's slices as boxes about the footprint's centre (U, V), in cells. */
+export function footprintSliceBoxes(sl: FootprintSlicing, U: number, V: number): SliceBox[] {
+  const out: SliceBox[] = [];
+  for (let s = sl.first; s < sl.end; s++) {
+    const k = footprintSlice(sl, s);
+    const u = U + k.offset[0];
+    const v = V + k.offset[1];
+    out.push({ box: [u - 0.5 * k.box[0], v - 0.5 * k.box[1], u + 0.5 * k.box[0], v + 0.5 * k.box[1]], weight: k.weight });
+  }
+  return out;
+}
+
+/** Share of [a0, a1] that lies in [b0, b1] (a range of zero length: 1 inside, 0 outside). */
+export function rangeShare(a0: number, a1: number, b0: number, b1: number): number {
+  if (!(a1 > a0)) return a0 >= b0 && a0 < b1 ? 1 : 0;
+  return Math.max(Math.min(a1, b1) - Math.max(a0, b0), 0) / (a1 - a0);
+}
+
+/**
+ * Yarn-level cells and strips along one axis: at most this many (the slices' bounding box rarely
+ * spans more at those levels; the yarn level's cells then take the rest in proportion, and the
+ * last strip reaches to the end).
+ */
+export const MAX_CELLS_SPANNED = 3;
+export const MAX_STRIPS = MAX_CELLS_SPANNED;
+
+/** Cells that [lo, hi] overlaps, 1 to MAX_CELLS_SPANNED. */
+export function cellsSpanned(lo: number, hi: number): number {
+  const i0 = Math.floor(lo);
+  let n = 1;
+  while (n < MAX_CELLS_SPANNED && hi > i0 + n) n++;
+  return n;
+}
+
+/** Bounding box of the slices' boxes. */
+export function boundingBox(slices: readonly SliceBox[]): [number, number, number, number] {
+  const b: [number, number, number, number] = [Infinity, Infinity, -Infinity, -Infinity];
+  for (const sb of slices) {
+    b[0] = Math.min(b[0], sb.box[0]);
+    b[1] = Math.min(b[1], sb.box[1]);
+    b[2] = Math.max(b[2], sb.box[2]);
+    b[3] = Math.max(b[3], sb.box[3]);
+  }
+  return b;
+}
+
+/**
+ * The slices' parts in a region of the footprint's box (a yarn-level cell, a strip), as one box:
+ * their share of the pixel, and the box with the same mean and variance of u and of v as the
+ * parts together (each part uniform), kept within the region. A yarn's across slope is linear in
+ * the position across it, so its mean and variance over the parts are the box's. With `sat`, the
+ * parts' warp coverage too (exact per part, weighted by the parts' shares).
+ */
+export function sliceParts(
+  slices: readonly SliceBox[], region: readonly [number, number, number, number], table?: { sat: Uint32Array; W: number; H: number },
+): { weight: number; box: [number, number, number, number]; warp: number } {
+  let w = 0;
+  let warp = 0;
+  const m = [0, 0];
+  const q = [0, 0];
+  for (const sb of slices) {
+    const share = sb.weight * rangeShare(sb.box[0], sb.box[2], region[0], region[2]) * rangeShare(sb.box[1], sb.box[3], region[1], region[3]);
+    if (!(share > 0)) continue;
+    const part = [0, 1].map((a) => {
+      const lo = Math.max(sb.box[a], region[a]);
+      return [lo, Math.max(Math.min(sb.box[a + 2], region[a + 2]), lo)];
+    });
+    w += share;
+    // Moments about the region's corner (float32 in the GLSL: cells from the origin would cancel).
+    part.forEach(([lo, hi], a) => {
+      const c = 0.5 * (lo + hi) - region[a];
+      m[a] += share * c;
+      q[a] += share * (c * c + ((hi - lo) * (hi - lo)) / 12);
+    });
+    if (table) warp += share * warpCoverageInBox(table.sat, table.W, table.H, part[0][0], part[1][0], part[0][1], part[1][1]);
+  }
+  const box = [0, 0, 0, 0] as [number, number, number, number];
+  [0, 1].forEach((a) => {
+    const mean = m[a] / Math.max(w, 1e-30);
+    const extent = region[a + 2] - region[a];
+    const size = Math.min(Math.sqrt(12 * Math.max(q[a] / Math.max(w, 1e-30) - mean * mean, 0)), extent);
+    const c = region[a] + Math.min(Math.max(mean, 0.5 * size), extent - 0.5 * size);
+    box[a] = c - 0.5 * size;
+    box[a + 2] = c + 0.5 * size;
+  });
+  return { weight: w, box, warp: warp / Math.max(w, 1e-30) };
+}
+
 /** Coverage-weighted mixture of the slices' sawtooth moments (one yarn type's cell-level entry). */
 class SawMixture {
   w = 0;
@@ -783,79 +933,86 @@ export function filteredPixel(params: FabricParams, uv: readonly [number, number
   const p = params;
   const st = fabricStatistics(params);
   const tpu = f.threadsPerUnit;
-  const slicing = footprintSlicing(tpu, fp, slices);
   const U = uv[0] * tpu[0];
   const V = uv[1] * tpu[1];
+  // The footprint's slices (footprintSlicing) follow the parallelogram; their bounding box is the
+  // footprint's box when there is one slice (a sheared slice's box sticks out of it a little).
+  // Each level's cells and strips take the slices' parts in them, merged into one entry each
+  // (sliceParts), so a pixel has as many entries as with one box.
+  const [su, sv] = footprintBox(tpu, fp);
+  const sliceBoxes = footprintSliceBoxes(footprintSlicing(tpu, fp, slices), U, V);
+  const outer = boundingBox(sliceBoxes);
   const yarns: FilteredYarn[] = [];
-  // The cell level's two entries gather every slice's coverage and end yarns.
-  const warpMix = new SawMixture();
-  const weftMix = new SawMixture();
-  let beta = 0;
-  for (let s = slicing.first; s < slicing.end; s++) {
-    // Each slice is a footprint of its own, with its own levels.
-    const slice = footprintSlice(slicing, s);
-    const [su, sv] = slice.box;
-    const Uk = U + slice.offset[0];
-    const Vk = V + slice.offset[1];
-    // Three levels, by the slice's long and short sides: the yarn level while the long side is
-    // under a cell, the strip level while only the short one is, the cell level beyond.
-    const betaLong = smoothstep(CELL_LEVEL_START, CELL_LEVEL_END, Math.max(su, sv));
-    const betaShort = smoothstep(CELL_LEVEL_START, CELL_LEVEL_END, Math.min(su, sv));
-    const cellWeight = betaLong * betaShort;
-    const stripWeight = betaLong * (1 - betaShort);
-    beta += slice.weight * cellWeight;
-    // Yarn level: a box of at most one cell a side overlaps at most 2 x 2 cells; each is shaded
-    // with its detail filtered over its part of the box, weighted by that part's area (exact).
-    // (The GLSL loops over the slices and the cols x rows cells that each box overlaps, as here.)
-    if (betaLong < 1) {
-      const U0 = Uk - 0.5 * su;
-      const V0 = Vk - 0.5 * sv;
-      const i0 = Math.floor(U0);
-      const j0 = Math.floor(V0);
-      const level = (1 - betaLong) * slice.weight;
-      const sized = su > 0 && sv > 0;
-      const cols = U0 + su > i0 + 1 ? 2 : 1;
-      const rows = V0 + sv > j0 + 1 ? 2 : 1;
-      if (!sized) {
-        // A footprint of zero size sits in one cell with weight one.
-        yarns.push(filteredYarn(f, [Uk / tpu[0], Vk / tpu[1]], 0, 0, level));
-      } else {
-        for (let c = 0; c < cols * rows; c++) {
-          const di = c % cols;
-          const dj = Math.floor(c / cols);
-          const ulo = Math.max(U0, i0 + di);
-          const uhi = Math.min(U0 + su, i0 + di + 1);
-          const vlo = Math.max(V0, j0 + dj);
-          const vhi = Math.min(V0 + sv, j0 + dj + 1);
-          const ou = Math.max(uhi - ulo, 0);
-          const ov = Math.max(vhi - vlo, 0);
-          if (ou <= 0 || ov <= 0) continue;
-          yarns.push(filteredYarn(f, [(0.5 * (ulo + uhi)) / tpu[0], (0.5 * (vlo + vhi)) / tpu[1]], ou, ov, (level * (ou * ov)) / (su * sv)));
-        }
+  // Three levels, by each slice's long and short sides: the yarn level while the long side is
+  // under a cell, the strip level while only the short one is, the cell level beyond; the
+  // slices' weights summed.
+  let yarnLevel = 0;
+  let cellWeight = 0;
+  let stripWeight = 0;
+  for (const sb of sliceBoxes) {
+    const bu = sb.box[2] - sb.box[0];
+    const bv = sb.box[3] - sb.box[1];
+    const bL = smoothstep(CELL_LEVEL_START, CELL_LEVEL_END, Math.max(bu, bv));
+    const bS = smoothstep(CELL_LEVEL_START, CELL_LEVEL_END, Math.min(bu, bv));
+    yarnLevel += sb.weight * (1 - bL);
+    stripWeight += sb.weight * bL * (1 - bS);
+    cellWeight += sb.weight * bL * bS;
+  }
+  const betaLong = 1 - yarnLevel;
+  const aspect = stripAspect(su, sv);
+  cellWeight += (1 - aspect) * stripWeight;
+  stripWeight *= aspect;
+  // Yarn level: the cells under the slices (at most MAX_CELLS_SPANNED a side); each is shaded with
+  // its detail filtered over the slices' parts in it as one box, weighted by their share (the
+  // box's exact overlap when there is one slice). (The GLSL loops over the cells and, in each, the
+  // slices.)
+  if (betaLong < 1) {
+    const level = 1 - betaLong;
+    if (!(su > 0 && sv > 0)) {
+      // A footprint of zero size sits in one cell with weight one.
+      yarns.push(filteredYarn(f, uv, 0, 0, level));
+    } else {
+      const i0 = Math.floor(outer[0]);
+      const j0 = Math.floor(outer[1]);
+      const cols = cellsSpanned(outer[0], outer[2]);
+      const rows = cellsSpanned(outer[1], outer[3]);
+      // The share of the slices in those cells (1 unless the slices span more than
+      // MAX_CELLS_SPANNED cells a side): the cells take the rest in proportion.
+      const inside = sliceParts(sliceBoxes, [outer[0], outer[1], Math.min(outer[2], i0 + cols), Math.min(outer[3], j0 + rows)]).weight;
+      for (let c = 0; c < cols * rows; c++) {
+        const ci = i0 + (c % cols);
+        const cj = j0 + Math.floor(c / cols);
+        const cell = sliceParts(sliceBoxes, [Math.max(outer[0], ci), Math.max(outer[1], cj), Math.min(outer[2], ci + 1), Math.min(outer[3], cj + 1)]);
+        const [a0, b0, a1, b1] = cell.box;
+        if (!(cell.weight > 0)) continue;
+        yarns.push(filteredYarn(f, [(0.5 * (a0 + a1)) / tpu[0], (0.5 * (b0 + b1)) / tpu[1]], a1 - a0, b1 - b0, (level * cell.weight) / inside));
       }
     }
-    const box: [number, number, number, number] = [Uk - 0.5 * su, Vk - 0.5 * sv, Uk + 0.5 * su, Vk + 0.5 * sv];
-    const saws = boxSaws(Uk, Vk, su, sv);
-    // Strip level.
-    if (stripWeight > 0) yarns.push(...stripYarns(f, box, su <= sv, stripWeight * slice.weight, saws));
-    // Cell level: warp and weft in their exact proportions over the slice's box, gathered.
-    if (cellWeight > 0) {
-      const c = warpCoverageInBox(st.sat, f.table.width, f.table.height, box[0], box[1], box[2], box[3]);
-      warpMix.add(saws, slice.weight * cellWeight * c);
-      weftMix.add(saws, slice.weight * cellWeight * (1 - c));
-    }
   }
-  if (beta > 0) {
+  const box: [number, number, number, number] = [U - 0.5 * su, V - 0.5 * sv, U + 0.5 * su, V + 0.5 * sv];
+  // Strip level: the strips run along the box's long axis.
+  if (stripWeight > 0) yarns.push(...stripYarns(f, outer, su <= sv, stripWeight, sliceBoxes));
+  // Cell level: warp and weft in their exact proportions over each slice, with the slice's end
+  // yarns, gathered into one entry a type.
+  if (cellWeight > 0) {
+    const warpMix = new SawMixture();
+    const weftMix = new SawMixture();
+    for (const sb of sliceBoxes) {
+      const [a0, b0, a1, b1] = sb.box;
+      const c = warpCoverageInBox(st.sat, f.table.width, f.table.height, a0, b0, a1, b1);
+      const sliceSaws = boxSaws(0.5 * (a0 + a1), 0.5 * (b0 + b1), a1 - a0, b1 - b0);
+      warpMix.add(sliceSaws, sb.weight * cellWeight * c);
+      weftMix.add(sliceSaws, sb.weight * cellWeight * (1 - c));
+    }
     // The noise of the yarns under the whole footprint: warp ends along u, weft picks along v.
-    const [bu, bv] = footprintBox(tpu, fp);
     const table = noisePrefixTable();
-    const warpBrightness = boxYarnBrightness(table, p.noiseAmount, U - 0.5 * bu, U + 0.5 * bu, true);
-    const weftBrightness = boxYarnBrightness(table, p.noiseAmount, V - 0.5 * bv, V + 0.5 * bv, false);
+    const warpBrightness = boxYarnBrightness(table, p.noiseAmount, box[0], box[2], true);
+    const weftBrightness = boxYarnBrightness(table, p.noiseAmount, box[1], box[3], false);
     if (warpMix.w > 0) yarns.push(stripYarn(f, true, false, 0, 0, warpBrightness, warpMix.w, warpMix.saws()));
     if (weftMix.w > 0) yarns.push(stripYarn(f, false, false, 0, 0, weftBrightness, weftMix.w, weftMix.saws()));
   }
   const exponents: [number, number] = [p.exponentAlong, p.exponentAcross];
-  return { beta, exponents, yarns, lobes: yarns.flatMap((y) => entryLobes(y, exponents)) };
+  return { beta: cellWeight, exponents, yarns, lobes: yarns.flatMap((y) => entryLobes(y, exponents)) };
 }
 
 /**
@@ -901,15 +1058,11 @@ export function normalMassExp(a: number, b: number, ea: number, eb: number): num
 }
 
 /**
- * At most this many lobes in a pixel: per slice of the footprint (footprintSlice, up to twice
- * SHEAR_SLICES) 4 yarn-level cells of one lobe each and 2 strips with two entries of up to two
- * lobes (flat part and crimp ramps) each; and the cell level's two entries of up to two lobes.
+ * At most this many lobes in a pixel, whatever the slicing: 3 x 3 yarn-level cells and 3 strips
+ * with two entries each, and the cell level's two entries, each entry of up to two lobes (flat
+ * part and crimp ramps).
  */
-export function maxFilteredLobes(slices: number): number {
-  return (slices > 1 ? 2 * slices : 1) * 12 + 4;
-}
-
-export const MAX_FILTERED_LOBES = maxFilteredLobes(Math.max(...FOOTPRINT_SLICE_CHOICES));
+export const MAX_FILTERED_LOBES = 2 * (MAX_CELLS_SPANNED * MAX_CELLS_SPANNED + MAX_STRIPS * 2 + 2);
 
 /** Upper bound of uniformLobe's ratio (reached on the shoulders of a wide spread, about 1.6). */
 export const MAX_LOBE_RATIO = 4;

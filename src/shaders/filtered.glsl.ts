@@ -5,8 +5,9 @@
 import {
   CELL_LEVEL_END,
   CELL_LEVEL_START,
-  FOOTPRINT_SLICE_CHOICES,
-  maxFilteredLobes,
+  STRIP_ASPECT_FULL,
+  MAX_CELLS_SPANNED,
+  MAX_FILTERED_LOBES,
   MAX_LOBE_RATIO,
   LOD_TEXELS_PER_CELL,
   NOISE_PREFIX_WIDTH,
@@ -30,6 +31,7 @@ export const filteredGlsl = /* glsl */ `
 #define PREFILTER_THRESHOLD_METRES ${f(PREFILTER_THRESHOLD_METRES)}
 #define CELL_LEVEL_START ${f(CELL_LEVEL_START)}
 #define CELL_LEVEL_END ${f(CELL_LEVEL_END)}
+#define STRIP_ASPECT_FULL ${f(STRIP_ASPECT_FULL)}
 // The material's footprintSlices (1: no slicing).
 #ifndef WEFT_SHEAR_SLICES
 #define WEFT_SHEAR_SLICES ${SHEAR_SLICES}
@@ -228,9 +230,8 @@ struct FilteredDiffuse {
   vec3 kd;
 };
 
-// maxFilteredLobes for the slices compiled in.
-${FOOTPRINT_SLICE_CHOICES.map((n, i) => `#${i ? 'elif' : 'if'} WEFT_SHEAR_SLICES == ${n}\n#define MAX_FILTERED_LOBES ${maxFilteredLobes(n)}`).join('\n')}
-#endif
+#define MAX_FILTERED_LOBES ${MAX_FILTERED_LOBES}
+#define MAX_CELLS_SPANNED ${MAX_CELLS_SPANNED}
 
 struct FilteredPixel {
   vec2 exponents;
@@ -302,6 +303,29 @@ void takeEntry(FilteredYarn y) {
   }
 }
 
+// crimpOverRange: (share on the ramps, their mean slope, its variance) over [t0, t1] of a float L long.
+vec3 crimpOverRange(float t0, float t1, float L, float c) {
+  float lo = max(min(t0, t1), 0.0);
+  float hi = min(max(t0, t1), L);
+  float x = clamp(0.5 * (t0 + t1), 0.0, L);
+  float pointSlope = crimpSlope(2.0 * x / L - 1.0, L, c);
+  vec3 point = pointSlope != 0.0 ? vec3(1.0, pointSlope, 0.0) : vec3(0.0);
+  // The ramps: [0, 1/2] with slope c (2 t - 1), [L - 1/2, L] with c (2 t - 2 L + 1).
+  vec2 p0 = vec2(0.0, max(L - 0.5, 0.5 * L));
+  vec2 p1 = vec2(min(0.5, 0.5 * L), L);
+  vec2 b = vec2(-c, c * (1.0 - 2.0 * L));
+  vec2 a = max(vec2(lo), p0);
+  vec2 z = min(vec2(hi), p1);
+  vec2 l = max(z - a, 0.0);
+  vec2 mean = c * (a + z) + b;
+  float len = l.x + l.y;
+  float m1 = dot(l, mean);
+  float m2 = dot(l, mean * mean + (2.0 * c * l) * (2.0 * c * l) / 12.0);
+  float m = m1 / max(len, 1e-30);
+  vec3 range = len > 0.0 ? vec3(len / (hi - lo), m, max(m2 / len - m * m, 0.0)) : vec3(0.0);
+  return c == 0.0 ? vec3(0.0) : (hi - lo > 1e-9 ? range : point);
+}
+
 FilteredYarn filteredYarn(FabricParams p, highp usampler2D weave, vec2 uv, float bu, float bv, float weight) {
   FilteredYarn o;
   WeaveSample s = weaveLookup(weave, p.threadsPerUnit, uv);
@@ -314,28 +338,28 @@ FilteredYarn filteredYarn(FabricParams p, highp usampler2D weave, vec2 uv, float
   float hi = min(1.0, x + 0.5 * bX);
   float sigmaMean = lo + hi - 1.0;
   float sigmaVar = (2.0 * (hi - lo)) * (2.0 * (hi - lo)) / 12.0;
+  // The crimp over the box's extent along the float: a mixture of the flat middle and the ramps.
   float crimp = s.floatEndless ? 0.0 : p.yarnCrimp;
-  float crimpMean = crimpSlope(s.sigmaAlong, s.floatLength, crimp);
-  float inRamp = crimpMean != 0.0 ? 1.0 : 0.0;
-  float cr = 2.0 * crimp * min(bA, 0.5);
-  float crimpVar = inRamp * cr * cr / 12.0;
-  float alongMean = p.fibreCurvature * saw.x + crimpMean;
-  float alongVar = p.fibreCurvature * p.fibreCurvature * saw.y + crimpVar;
+  float t = 0.5 * (s.sigmaAlong + 1.0) * s.floatLength;
+  vec3 ramp = crimpOverRange(t - 0.5 * bA, t + 0.5 * bA, s.floatLength, crimp);
+  float fibreMean = p.fibreCurvature * saw.x;
+  float fibreVar = p.fibreCurvature * p.fibreCurvature * saw.y;
   float acrossMean = p.yarnCurvature * sigmaMean;
   float acrossVar = p.yarnCurvature * p.yarnCurvature * sigmaVar;
   o.weight = weight;
   o.warpUp = s.warpUp;
-  o.slope = s.warpUp ? vec2(acrossMean, alongMean) : vec2(alongMean, acrossMean);
-  o.varAlong = alongVar;
+  o.slope = s.warpUp ? vec2(acrossMean, fibreMean) : vec2(fibreMean, acrossMean);
+  o.varAlong = fibreVar;
   o.varAcross = acrossVar;
-  o.rampShare = 0.0;
-  o.varRamp = alongVar;
-  o.rampSlope = 0.0;
+  o.rampShare = ramp.x;
+  o.varRamp = fibreVar + ramp.z;
+  o.rampSlope = ramp.y;
   o.N = perturbedNormal(o.slope.x, o.slope.y);
-  o.nu = widenExponent(p.exponentAlong, alongVar);
+  o.nu = widenExponent(p.exponentAlong, fibreVar);
   o.nv = widenExponent(p.exponentAcross, acrossVar);
   yarnColors(p, s, o.kd, o.ks);
-  o.occlusion = meanOcclusion(o.N.z, alongVar + acrossVar);
+  vec3 rampN = s.warpUp ? perturbedNormal(o.slope.x, o.slope.y + ramp.y) : perturbedNormal(o.slope.x + ramp.y, o.slope.y);
+  o.occlusion = meanOcclusion((1.0 - ramp.x) * o.N.z + ramp.x * rampN.z, fibreVar + ramp.x * ramp.z + acrossVar);
   return o;
 }
 
@@ -392,24 +416,6 @@ FilteredYarn stripYarn(FabricParams p, bool warpUp, bool resolved, float acrossL
   return o;
 }
 
-// Cell k of the yarn level's (at most) cols x 2 cells under the box; a footprint of zero size
-// sits in one cell with weight one.
-FilteredYarn yarnLevelCell(FabricParams p, highp usampler2D weave, vec2 tpu, vec2 uv, float U0, float V0, float bu, float bv,
-                           int k, int cols, float level) {
-  float di = float(k % cols);
-  float dj = float(k / cols);
-  bool sized = bu > 0.0 && bv > 0.0;
-  float ulo = max(U0, floor(U0) + di);
-  float uhi = min(U0 + bu, floor(U0) + di + 1.0);
-  float vlo = max(V0, floor(V0) + dj);
-  float vhi = min(V0 + bv, floor(V0) + dj + 1.0);
-  float ou = max(uhi - ulo, 0.0);
-  float ov = max(vhi - vlo, 0.0);
-  float weight = sized ? (ou * ov) / (bu * bv) : 1.0;
-  vec2 at = sized ? vec2(0.5 * (ulo + uhi), 0.5 * (vlo + vhi)) / tpu : uv;
-  return filteredYarn(p, weave, at, sized ? ou : 0.0, sized ? ov : 0.0, level * weight);
-}
-
 // The footprint's slicing (footprintSlicing): its sides in cells, the spread, slices per side,
 // the weight of slicing across a, and the virtual slices [first, end).
 struct FootprintSlicing {
@@ -462,6 +468,63 @@ vec4 sawMixture(vec4 m, float w) {
   return vec4(a.x, max(a.y - a.x * a.x, 0.0), a.z, max(a.w - a.z * a.z, 0.0));
 }
 
+// footprintSliceBoxes' slice s as a box in cells, [u0, v0, u1, v1], and its weight.
+vec4 footprintSliceBox(FootprintSlicing sl, vec2 centre, int s, out float weight) {
+  vec4 k = footprintSlice(sl, s, weight);
+  vec2 c = centre + k.xy;
+  return vec4(c - 0.5 * k.zw, c + 0.5 * k.zw);
+}
+
+float rangeShare(float a0, float a1, float b0, float b1) {
+  float inside = a0 >= b0 && a0 < b1 ? 1.0 : 0.0;
+  return a1 > a0 ? max(min(a1, b1) - max(a0, b0), 0.0) / (a1 - a0) : inside;
+}
+
+// cellsSpanned: cells that [lo, hi] overlaps, 1 to MAX_CELLS_SPANNED.
+int cellsSpanned(float lo, float hi) {
+  float i0 = floor(lo);
+  int n = 1;
+  for (int k = 1; k < MAX_CELLS_SPANNED; k++) n += hi > i0 + float(k) ? 1 : 0;
+  return n;
+}
+
+// sliceParts: the slices' parts in a region as one box. A part's share (returned) and its box.
+float slicePart(vec4 sb, float sw, vec4 region, out vec4 part) {
+  vec2 lo = max(sb.xy, region.xy);
+  part = vec4(lo, max(min(sb.zw, region.zw), lo));
+  return sw * rangeShare(sb.x, sb.z, region.x, region.z) * rangeShare(sb.y, sb.w, region.y, region.w);
+}
+
+// The parts' moments about the region's corner (cells from the origin would cancel in float32):
+// (share x centre, share x (centre^2 + size^2 / 12)) along u in .xy and v in .zw.
+vec4 partMoments(vec4 part, float share, vec4 region) {
+  vec2 c = 0.5 * (part.xy + part.zw) - region.xy;
+  vec2 d = part.zw - part.xy;
+  return share * vec4(c.x, c.x * c.x + d.x * d.x / 12.0, c.y, c.y * c.y + d.y * d.y / 12.0);
+}
+
+// The box of the moments m of parts of total share w, kept within the region.
+vec4 partsBox(vec4 m, float w, vec4 region) {
+  vec4 a = m / max(w, 1e-30);
+  vec2 mean = a.xz;
+  vec2 extent = region.zw - region.xy;
+  vec2 size = min(sqrt(12.0 * max(a.yw - mean * mean, 0.0)), extent);
+  vec2 c = region.xy + min(max(mean, 0.5 * size), extent - 0.5 * size);
+  return vec4(c - 0.5 * size, c + 0.5 * size);
+}
+
+// The share of the slices in a region (sliceParts' weight).
+float slicesIn(FootprintSlicing sl, vec2 centre, vec4 region) {
+  float w = 0.0;
+  for (int s = sl.first; s < 2 * WEFT_SHEAR_SLICES; s++) {
+    float sw;
+    vec4 part;
+    w += slicePart(footprintSliceBox(sl, centre, s, sw), sw, region, part);
+    if (s + 1 >= sl.end) break;
+  }
+  return w;
+}
+
 void filteredPixel(FabricParams p, highp usampler2D weave, highp usampler2D sat, highp sampler2D noiseSums, highp sampler2D crimpEnds, vec2 uv, vec2 dUVdx, vec2 dUVdy) {
   vec2 tpu = p.threadsPerUnit;
   FootprintSlicing sl = footprintSlicing(tpu, dUVdx, dUVdy);
@@ -473,83 +536,124 @@ void filteredPixel(FabricParams p, highp usampler2D weave, highp usampler2D sat,
   filteredPx.meanKs = vec3(0.0);
   filteredPx.meanOcclusion = 0.0;
   ivec2 size = weaveRepeat(weave);
-  // The cell level's two entries gather every slice's coverage (w) and its sawtooths' first and
-  // second moments along u (.xy) and v (.zw), weighted by coverage (SawMixture).
+  float W = float(size.x);
+  float H = float(size.y);
+  vec2 box = footprintBox(tpu, dUVdx, dUVdy);
+  vec2 centre = uv * tpu;
+  vec4 fp = vec4(centre - 0.5 * box, centre + 0.5 * box);
+  // Every loop over the slices is an inner loop with no entry in it: an entry written to the
+  // pixel's lists costs far more than a slice's arithmetic. The levels: each slice's, weighted;
+  // the slices' bounding box.
+  float yarnLevel = 0.0;
+  float stripWeight = 0.0;
+  float cellWeight = 0.0;
+  vec4 outer = vec4(1e30, 1e30, -1e30, -1e30);
+  for (int s = sl.first; s < 2 * WEFT_SHEAR_SLICES; s++) {
+    float sw;
+    vec4 sb = footprintSliceBox(sl, centre, s, sw);
+    vec2 d = sb.zw - sb.xy;
+    float bL = smoothstep(CELL_LEVEL_START, CELL_LEVEL_END, max(d.x, d.y));
+    float bS = smoothstep(CELL_LEVEL_START, CELL_LEVEL_END, min(d.x, d.y));
+    yarnLevel += sw * (1.0 - bL);
+    stripWeight += sw * bL * (1.0 - bS);
+    cellWeight += sw * bL * bS;
+    outer = vec4(min(outer.xy, sb.xy), max(outer.zw, sb.zw));
+    if (s + 1 >= sl.end) break;
+  }
+  // stripAspect: the strips fade into the cell level where the box is square.
+  float shortSide = min(box.x, box.y);
+  float aspect = shortSide > 0.0 ? smoothstep(1.0, STRIP_ASPECT_FULL, max(box.x, box.y) / shortSide) : 1.0;
+  cellWeight += (1.0 - aspect) * stripWeight;
+  stripWeight *= aspect;
+  // Every level is a loop with as many iterations as it has cells, strips or slices at this pixel,
+  // 0 where it has no weight: a CPU rasteriser's quad runs a loop body as often as its busiest
+  // lane needs (at least once) but both sides of every branch, so a level behind an if would cost
+  // everywhere.
+  // Yarn level: the cells the slices overlap, each the slices' parts in it as one box.
+  bool sized = box.x > 0.0 && box.y > 0.0;
+  vec2 ij0 = floor(outer.xy);
+  int cols = cellsSpanned(outer.x, outer.z);
+  int rows = cellsSpanned(outer.y, outer.w);
+  int cells = yarnLevel > 0.0 ? (sized ? cols * rows : 1) : 0;
+  float inside = slicesIn(sl, centre, vec4(outer.xy, min(outer.zw, ij0 + vec2(float(cols), float(rows)))));
+  for (int k = 0; k < cells; k++) {
+    vec2 cij = ij0 + vec2(float(k % cols), float(k / cols));
+    vec4 region = vec4(max(outer.xy, cij), min(outer.zw, cij + 1.0));
+    float w = 0.0;
+    vec4 m = vec4(0.0);
+    for (int s = sl.first; s < 2 * WEFT_SHEAR_SLICES; s++) {
+      float sw;
+      vec4 part;
+      float share = slicePart(footprintSliceBox(sl, centre, s, sw), sw, region, part);
+      w += share;
+      m += partMoments(part, share, region);
+      if (s + 1 >= sl.end) break;
+    }
+    vec4 cb = partsBox(m, w, region);
+    vec2 at = sized ? 0.5 * (cb.xy + cb.zw) / tpu : uv;
+    vec2 extent = sized ? cb.zw - cb.xy : vec2(0.0);
+    takeEntry(filteredYarn(p, weave, at, extent.x, extent.y, yarnLevel * (sized ? w / max(inside, 1e-30) : 1.0)));
+  }
+  // Strip level: the slices' bounding box cut at the cell boundaries on the short axis into at
+  // most MAX_STRIPS strips; each strip's share, warp coverage (36 texel fetches a part) and parts'
+  // box from the slices' parts in it. A strip gives two entries, the yarn type resolved along
+  // the short axis and the other type.
+  bool shortIsU = box.x <= box.y;
+  float lo = shortIsU ? outer.x : outer.y;
+  float hi = shortIsU ? outer.z : outer.w;
+  int strips = stripWeight > 0.0 ? cellsSpanned(lo, hi) : 0;
+  // The strips' other type: the noise of its yarns along the strip.
+  float other = shortIsU ? boxYarnBrightness(noiseSums, p.noiseAmount, outer.y, outer.w, false) : boxYarnBrightness(noiseSums, p.noiseAmount, outer.x, outer.z, true);
+  for (int n = 0; n < strips; n++) {
+    float a = n == 0 ? lo : floor(lo) + float(n);
+    float b = n + 1 == strips ? hi : floor(lo) + float(n + 1);
+    vec4 region = shortIsU ? vec4(a, outer.y, b, outer.w) : vec4(outer.x, a, outer.z, b);
+    float w = 0.0;
+    vec4 m = vec4(0.0);
+    float warpSum = 0.0;
+    for (int s = sl.first; s < 2 * WEFT_SHEAR_SLICES; s++) {
+      float sw;
+      vec4 part;
+      float share = slicePart(footprintSliceBox(sl, centre, s, sw), sw, region, part);
+      w += share;
+      m += partMoments(part, share, region);
+      warpSum += share * warpCoverageInBox(sat, W, H, part.x, part.y, part.z, part.w);
+      if (s + 1 >= sl.end) break;
+    }
+    vec4 pb = partsBox(m, w, region);
+    vec4 saws = vec4(boxSawtooth(0.5 * (pb.x + pb.z), pb.z - pb.x), boxSawtooth(0.5 * (pb.y + pb.w), pb.w - pb.y));
+    float coverage = warpSum / max(w, 1e-30);
+    float ownShare = shortIsU ? coverage : 1.0 - coverage;
+    float line = floor(0.5 * (a + b));
+    float own = yarnBrightness(p.noiseAmount, int(line), shortIsU);
+    vec3 ramp = stripRamp(p, crimpEnds, size, !shortIsU, int(line), a - line, b - line);
+    takeEntry(stripYarn(p, shortIsU, true, shortIsU ? pb.x : pb.y, shortIsU ? pb.z : pb.w, own, stripWeight * w * ownShare, saws, vec3(-1.0)));
+    takeEntry(stripYarn(p, !shortIsU, false, 0.0, 0.0, other, stripWeight * w * (1.0 - ownShare), saws, ramp));
+  }
+  // Cell level: warp and weft in their exact proportions over each slice, with the slice's end
+  // yarns' sawtooth moments along u (.xy) and v (.zw) (SawMixture), one entry a type.
   float warpW = 0.0;
   vec4 warpM = vec4(0.0);
   float weftW = 0.0;
   vec4 weftM = vec4(0.0);
-  for (int s = sl.first; s < 2 * WEFT_SHEAR_SLICES; s++) {
-    float sliceWeight;
-    vec4 slice = footprintSlice(sl, s, sliceWeight);
-    float bu = slice.z;
-    float bv = slice.w;
-    float U = uv.x * tpu.x + slice.x;
-    float V = uv.y * tpu.y + slice.y;
-    float betaLong = smoothstep(CELL_LEVEL_START, CELL_LEVEL_END, max(bu, bv));
-    float betaShort = smoothstep(CELL_LEVEL_START, CELL_LEVEL_END, min(bu, bv));
-    float cellWeight = betaLong * betaShort;
-    float stripWeight = betaLong * (1.0 - betaShort);
-    float U0 = U - 0.5 * bu;
-    float V0 = V - 0.5 * bv;
-    vec4 fp = vec4(U0, V0, U + 0.5 * bu, V + 0.5 * bv);
-    vec2 sawU = boxSawtooth(U, bu);
-    vec2 sawV = boxSawtooth(V, bv);
-    vec4 saws = vec4(sawU, sawV);
-    // Every level is a loop with as many iterations as it has cells, strips or boxes at this pixel,
-    // 0 where it has no weight: a CPU rasteriser's quad runs a loop body as often as its busiest
-    // lane needs (at least once) but both sides of every branch, so a level behind an if would cost
-    // everywhere.
-    // Yarn level: the cells the box overlaps, 1 to 2 x 2.
-    int cols = U0 + bu > floor(U0) + 1.0 ? 2 : 1;
-    int rows = V0 + bv > floor(V0) + 1.0 ? 2 : 1;
-    int cells = betaLong < 1.0 ? (bu > 0.0 && bv > 0.0 ? cols * rows : 1) : 0;
-    for (int k = 0; k < cells; k++) takeEntry(yarnLevelCell(p, weave, tpu, vec2(U, V) / tpu, U0, V0, bu, bv, k, cols, (1.0 - betaLong) * sliceWeight));
-    // Strip and cell levels: boxes 0 and 1 are the strips (the box cut at the cell boundary on its
-    // short axis), the last the whole box; each gives its warp coverage (36 texel fetches). A strip
-    // gives two entries, the yarn type resolved along the short axis and the other type; the
-    // whole box adds its coverage to the cell level's mixtures.
-    bool shortIsU = bu <= bv;
-    float lo = shortIsU ? fp.x : fp.y;
-    float hi = shortIsU ? fp.z : fp.w;
-    float cut = floor(hi);
-    bool twoStrips = cut > lo && cut < hi;
-    int strips = stripWeight > 0.0 ? (twoStrips ? 2 : 1) : 0;
-    int boxes = strips + (cellWeight > 0.0 ? 1 : 0);
-    // The strips' other type: the noise of its yarns along the strip.
-    float other = shortIsU ? boxYarnBrightness(noiseSums, p.noiseAmount, fp.y, fp.w, false) : boxYarnBrightness(noiseSums, p.noiseAmount, fp.x, fp.z, true);
-    for (int n = 0; n < boxes; n++) {
-      bool cell = n == strips;
-      float a = n == 0 ? lo : cut;
-      float b = (n == 0 && twoStrips) ? cut : hi;
-      vec4 bx = cell ? fp : (shortIsU ? vec4(a, fp.y, b, fp.w) : vec4(fp.x, a, fp.z, b));
-      float coverage = warpCoverageInBox(sat, float(size.x), float(size.y), bx.x, bx.y, bx.z, bx.w);
-      if (cell) {
-        vec4 m = vec4(sawU.x, sawU.y + sawU.x * sawU.x, sawV.x, sawV.y + sawV.x * sawV.x);
-        float w = sliceWeight * cellWeight;
-        warpW += w * coverage;
-        warpM += w * coverage * m;
-        weftW += w * (1.0 - coverage);
-        weftM += w * (1.0 - coverage) * m;
-      } else {
-        float w = stripWeight * sliceWeight * (hi > lo ? (b - a) / (hi - lo) : 1.0);
-        float ownShare = shortIsU ? coverage : 1.0 - coverage;
-        float line = floor(0.5 * (a + b));
-        float own = yarnBrightness(p.noiseAmount, int(line), shortIsU);
-        vec3 ramp = stripRamp(p, crimpEnds, size, !shortIsU, int(line), a - line, b - line);
-        takeEntry(stripYarn(p, shortIsU, true, a, b, own, w * ownShare, saws, vec3(-1.0)));
-        takeEntry(stripYarn(p, !shortIsU, false, 0.0, 0.0, other, w * (1.0 - ownShare), saws, ramp));
-      }
-    }
+  int cellSlices = cellWeight > 0.0 ? 2 * WEFT_SHEAR_SLICES : 0;
+  for (int s = sl.first; s < cellSlices; s++) {
+    float sw;
+    vec4 sb = footprintSliceBox(sl, centre, s, sw);
+    float coverage = warpCoverageInBox(sat, W, H, sb.x, sb.y, sb.z, sb.w);
+    vec2 sawU = boxSawtooth(0.5 * (sb.x + sb.z), sb.z - sb.x);
+    vec2 sawV = boxSawtooth(0.5 * (sb.y + sb.w), sb.w - sb.y);
+    vec4 m = vec4(sawU.x, sawU.y + sawU.x * sawU.x, sawV.x, sawV.y + sawV.x * sawV.x);
+    float w = sw * cellWeight;
+    warpW += w * coverage;
+    warpM += w * coverage * m;
+    weftW += w * (1.0 - coverage);
+    weftM += w * (1.0 - coverage) * m;
     if (s + 1 >= sl.end) break;
   }
-  // The cell level, once: the noise of the yarns under the whole footprint (warp ends along u,
-  // weft picks along v), the slices' mixtures.
-  vec2 box = footprintBox(tpu, dUVdx, dUVdy);
-  vec2 U = uv.x * tpu.x + vec2(-0.5, 0.5) * box.x;
-  vec2 V = uv.y * tpu.y + vec2(-0.5, 0.5) * box.y;
-  float warpBrightness = boxYarnBrightness(noiseSums, p.noiseAmount, U.x, U.y, true);
-  float weftBrightness = boxYarnBrightness(noiseSums, p.noiseAmount, V.x, V.y, false);
+  // The noise of the yarns under the whole footprint (warp ends along u, weft picks along v).
+  float warpBrightness = boxYarnBrightness(noiseSums, p.noiseAmount, fp.x, fp.z, true);
+  float weftBrightness = boxYarnBrightness(noiseSums, p.noiseAmount, fp.y, fp.w, false);
   takeEntry(stripYarn(p, true, false, 0.0, 0.0, warpBrightness, warpW, sawMixture(warpM, warpW), vec3(-1.0)));
   takeEntry(stripYarn(p, false, false, 0.0, 0.0, weftBrightness, weftW, sawMixture(weftM, weftW), vec3(-1.0)));
 }
