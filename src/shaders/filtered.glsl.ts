@@ -285,19 +285,21 @@ void pushDiffuse(bool warpUp, vec2 slope, float hAlong, float hAcross, vec3 kd) 
 // colours, the half-widths of the spreads taken, once per pixel.
 void takeEntry(FilteredYarn y) {
   if (y.weight > 0.0) {
-    filteredPx.meanN += y.weight * y.N;
+    float r = y.rampShare;
+    vec2 rs = y.warpUp ? vec2(y.slope.x, y.slope.y + y.rampSlope) : vec2(y.slope.x + y.rampSlope, y.slope.y);
+    vec3 rampN = perturbedNormal(rs.x, rs.y);
+    // The mean normal of the flat part and the ramps.
+    filteredPx.meanN += y.weight * ((1.0 - r) * y.N + r * rampN);
     filteredPx.meanKd += y.weight * y.kd;
     filteredPx.meanKs += y.weight * y.ks;
     filteredPx.meanOcclusion += y.weight * y.occlusion;
-    float r = y.rampShare;
     bool symmetric = y.rampSlope == 0.0;
     float hFlat = sqrt(3.0 * y.varAlong);
     float hRamp = sqrt(3.0 * y.varRamp);
     float hMix = sqrt(3.0 * ((1.0 - r) * y.varAlong + r * y.varRamp));
     float hAcross = sqrt(3.0 * y.varAcross);
-    vec2 rs = y.warpUp ? vec2(y.slope.x, y.slope.y + y.rampSlope) : vec2(y.slope.x + y.rampSlope, y.slope.y);
     if (r < 1.0) pushLobe(y.warpUp, y.N, hFlat, hAcross, y.nu, y.nv, y.ks * (y.weight * (1.0 - r) * y.occlusion));
-    if (r > 0.0) pushLobe(y.warpUp, perturbedNormal(rs.x, rs.y), hRamp, hAcross, widenExponent(filteredPx.exponents.x, y.varRamp), y.nv, y.ks * (y.weight * r * y.occlusion));
+    if (r > 0.0) pushLobe(y.warpUp, rampN, hRamp, hAcross, widenExponent(filteredPx.exponents.x, y.varRamp), y.nv, y.ks * (y.weight * r * y.occlusion));
     if (symmetric || r < 1.0) pushDiffuse(y.warpUp, y.slope, symmetric ? hMix : hFlat, hAcross, y.kd * (y.weight * (symmetric ? 1.0 : 1.0 - r)));
     if (!symmetric && r > 0.0) pushDiffuse(y.warpUp, rs, hRamp, hAcross, y.kd * (y.weight * r));
   }

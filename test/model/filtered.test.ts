@@ -4,6 +4,7 @@ import {
   lodAlpha, prepareFabric, presets, warpCoverageInBox, fract, normalize, type FabricParams, type Footprint, type Vec3,
   boxYarnBrightness, diffuseSpread, Fd_AshikhminShirley, noisePrefixTable, normalMass, NOISE_PERIOD, perturbedNormal, uniformLobe,
   yarnBrightness, yarnNoise, footprintSlice, footprintSlicing, SHEAR_SLICES, SHEAR_START,
+  boundingBox, cellsSpanned, crimpOverRange, crimpSlope, footprintSliceBoxes, MAX_CELLS_SPANNED, sliceParts,
 } from '../../src/model/index.ts';
 
 const isotropic = (cellsPerPixel: number, p: FabricParams): Footprint => ({
@@ -174,8 +175,11 @@ describe('sheared footprints (footprintSlicing)', () => {
    * The pixel's x side along u, its y side sheared along u by `shear` times its length (a twill's
    * diagonal runs along the shear for shear 1). RMS over 12 positions of the error relative to the
    * brightest channel. Measured (this test's console): denim at 1 cell, shear 1: 12.1 % with one
-   * box, 3.4 % sliced; at 2 cells 21.9 % and 2.2 %; worst sliced 6.1 % (satin, 1 cell, shear 2);
-   * every case below SLICED_TOLERANCE, and below the single box's error wherever that exceeds 3 %.
+   * box, 2.9 % sliced; at 2 cells 21.9 % and 2.2 %; worst sliced 7.3 % (satin, 1 cell, shear 2,
+   * 9.9 % with one box). Every case is below SLICED_TOLERANCE; where the single box is off by more
+   * than 5 %, slicing takes at least a quarter of its error away; and nowhere is slicing more than
+   * a point worse (plain at half a cell, shear 1: 1.1 % to 1.8 %: the slices' parts in a cell are
+   * merged into one box, which loses how u and v correlate inside it).
    */
   const SLICED_TOLERANCE = 0.1;
   it.each(['denim', 'redTwill', 'satin5', 'plain'] as const)('%s: slices bring a sheared footprint close to its parallelogram average', (name) => {
@@ -200,7 +204,8 @@ describe('sheared footprints (footprintSlicing)', () => {
         const [r1, r4] = [Math.sqrt(e1), Math.sqrt(e4)];
         rows.push(`${cells} cells shear ${shear}: ${(100 * r1).toFixed(1)} % -> ${(100 * r4).toFixed(1)} %`);
         expect(r4, `${name} ${cells} cells shear ${shear}`).toBeLessThan(SLICED_TOLERANCE);
-        if (r1 > 0.03) expect(r4, `${name} ${cells} cells shear ${shear}`).toBeLessThan(r1);
+        expect(r4, `${name} ${cells} cells shear ${shear}`).toBeLessThan(r1 + 0.01);
+        if (r1 > 0.05) expect(r4, `${name} ${cells} cells shear ${shear}`).toBeLessThan(0.75 * r1);
       }
     }
     console.info(`${name} sheared, one box -> four slices: ${rows.join(', ')}`);
@@ -243,6 +248,91 @@ describe('sheared footprints (footprintSlicing)', () => {
     expect(slices.reduce((a, s) => a + s.weight, 0)).toBeCloseTo(1, 12);
     expect(slices.map((s) => s.offset[1])).toEqual([-0.75, -0.25, 0.25, 0.75]);
     for (const s of slices) expect(s.box[1]).toBeCloseTo(0.5, 12);
+  });
+
+  it("merges the slices' parts in a region into one box with their share, mean and variance (sliceParts)", () => {
+    const tpu: [number, number] = [100, 100];
+    const fp: Footprint = { dUVdx: [0.6 / 100, 0.1 / 100], dUVdy: [1.1 / 100, 0.9 / 100] };
+    const sl = footprintSlicing(tpu, fp);
+    expect(sl.spread).toBe(1);
+    const boxes = footprintSliceBoxes(sl, 12.3, 45.6);
+    const outer = boundingBox(boxes);
+    // The cells under the slices tile them: their shares sum to one.
+    let total = 0;
+    for (let i = Math.floor(outer[0]); i < outer[2]; i++) {
+      for (let j = Math.floor(outer[1]); j < outer[3]; j++) {
+        const region: [number, number, number, number] = [Math.max(outer[0], i), Math.max(outer[1], j), Math.min(outer[2], i + 1), Math.min(outer[3], j + 1)];
+        const parts = sliceParts(boxes, region);
+        total += parts.weight;
+        if (!(parts.weight > 0)) continue;
+        // Brute force: the mean and variance of u and v over the slices' boxes, clipped to the region.
+        const n = 200;
+        let w = 0;
+        const m = [0, 0];
+        const q = [0, 0];
+        for (const b of boxes) {
+          for (let a = 0; a < n; a++) {
+            for (let c = 0; c < n; c++) {
+              const u = b.box[0] + ((a + 0.5) / n) * (b.box[2] - b.box[0]);
+              const v = b.box[1] + ((c + 0.5) / n) * (b.box[3] - b.box[1]);
+              if (u < region[0] || u >= region[2] || v < region[1] || v >= region[3]) continue;
+              w += b.weight / (n * n);
+              [u, v].forEach((x, k) => { m[k] += (b.weight / (n * n)) * x; q[k] += (b.weight / (n * n)) * x * x; });
+            }
+          }
+        }
+        expect(parts.weight).toBeCloseTo(w, 3);
+        for (const k of [0, 1]) {
+          const mean = m[k] / w;
+          const size = Math.sqrt(12 * (q[k] / w - mean * mean));
+          const inRegion = Math.min(size, region[k + 2] - region[k]);
+          expect(0.5 * (parts.box[k] + parts.box[k + 2]), `cell ${i} ${j} axis ${k}`).toBeCloseTo(Math.min(Math.max(mean, region[k] + 0.5 * inRegion), region[k + 2] - 0.5 * inRegion), 2);
+          expect(parts.box[k + 2] - parts.box[k], `cell ${i} ${j} axis ${k}`).toBeCloseTo(inRegion, 2);
+        }
+      }
+    }
+    expect(total).toBeCloseTo(1, 12);
+    // One slice: the region's part of the box itself.
+    const one = footprintSliceBoxes(footprintSlicing(tpu, fp, 1), 12.3, 45.6);
+    const box = one[0].box;
+    const part = sliceParts(one, [12, 45, 13, 46]);
+    expect(part.box.map((x) => x.toFixed(9))).toEqual([Math.max(box[0], 12), Math.max(box[1], 45), Math.min(box[2], 13), Math.min(box[3], 46)].map((x) => x.toFixed(9)));
+    expect(cellsSpanned(0.2, 0.9)).toBe(1);
+    expect(cellsSpanned(0.2, 1.1)).toBe(2);
+    expect(cellsSpanned(-0.5, 9)).toBe(MAX_CELLS_SPANNED);
+  });
+});
+
+describe('crimp over a range of the float (crimpOverRange)', () => {
+  it('matches brute force: the share on the ramps, their mean slope and its variance', () => {
+    const c = 0.4;
+    for (const L of [1, 2, 3, 5]) {
+      for (const [t0, t1] of [[0, 0.3], [0.2, 0.9], [0.1, L - 0.1], [L - 0.7, L], [0.45, 0.55], [L - 0.3, L - 0.1]]) {
+        const [share, mean, variance] = crimpOverRange(t0, t1, L, c);
+        const n = 20000;
+        let on = 0;
+        let m = 0;
+        let q = 0;
+        for (let k = 0; k < n; k++) {
+          const t = t0 + ((k + 0.5) / n) * (t1 - t0);
+          const s = crimpSlope((2 * t) / L - 1, L, c);
+          if (s === 0) continue;
+          on++;
+          m += s;
+          q += s * s;
+        }
+        const label = `L ${L} [${t0}, ${t1}]`;
+        expect(share, label).toBeCloseTo(on / n, 3);
+        if (on > 0) {
+          expect(mean, label).toBeCloseTo(m / on, 3);
+          expect(variance, label).toBeCloseTo(q / on - (m / on) ** 2, 4);
+        }
+      }
+    }
+    // A point is the model's slope there; no crimp, no ramps.
+    expect(crimpOverRange(0.2, 0.2, 3, c)).toEqual([1, crimpSlope(0.4 / 3 - 1, 3, c), 0]);
+    expect(crimpOverRange(1.5, 1.5, 3, c)).toEqual([0, 0, 0]);
+    expect(crimpOverRange(0.1, 0.4, 3, 0)).toEqual([0, 0, 0]);
   });
 });
 
