@@ -235,7 +235,8 @@ export interface WovenFabricMaterialParameters extends THREE.MeshStandardMateria
    * Slices of a sheared pixel footprint in the analytic mode (FOOTPRINT_SLICE_CHOICES, default
    * SHEAR_SLICES = 4; 1 turns slicing off). Like a texture's anisotropy: more is closer to the
    * supersampled reference where the footprint is sheared (the twill's diagonal across a pixel),
-   * and costs up to that many times the filter's work there.
+   * and costs more arithmetic and coverage fetches there (not more lobes: the slices' parts are
+   * merged per cell and strip).
    */
   footprintSlices?: FootprintSlices;
 }
