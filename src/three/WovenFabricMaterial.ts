@@ -294,7 +294,10 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
     this.footprintSlices = footprintSlices ?? SHEAR_SLICES;
   }
 
-  /** Slices of a sheared footprint in the analytic mode (a define: one program per value). */
+  /**
+   * Slices of a sheared footprint in the analytic mode (a define: one program per value there;
+   * the other modes do not read it and keep one program whatever it is).
+   */
   get footprintSlices(): FootprintSlices {
     return this._footprintSlices;
   }
@@ -302,11 +305,8 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
     if (!isFootprintSlices(n)) {
       throw new RangeError(`WovenFabricMaterial: footprintSlices must be one of ${FOOTPRINT_SLICE_CHOICES.join(', ')}, got ${JSON.stringify(n)}`);
     }
-    if (this.defines!.WEFT_SHEAR_SLICES !== n) {
-      this.defines!.WEFT_SHEAR_SLICES = n;
-      this.needsUpdate = true;
-    }
     this._footprintSlices = n;
+    this.syncSlicesDefine();
   }
 
   /** The anti-aliasing mode; setting it changes a define (one program per mode). */
@@ -315,6 +315,16 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
   }
   set aaMode(mode: AaMode) {
     this._aaMode = this.setIndexDefine('WEFT_AA_MODE', 'aaMode', aaModes, mode);
+    this.syncSlicesDefine();
+  }
+
+  /** The slices compiled in: footprintSlices in the analytic mode, which alone reads them; else the default. */
+  private syncSlicesDefine(): void {
+    const n = this._aaMode === 'analytic' ? this._footprintSlices : SHEAR_SLICES;
+    if (this.defines!.WEFT_SHEAR_SLICES !== n) {
+      this.defines!.WEFT_SHEAR_SLICES = n;
+      this.needsUpdate = true;
+    }
   }
 
   get debugView(): DebugView {
@@ -422,7 +432,7 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
   }
 
   override customProgramCacheKey(): string {
-    return `${SHADER_VERSION}:${this._aaMode}:${this._debugView}:${this._footprintSlices}:${this.wash ? 'wash' : ''}`;
+    return `${SHADER_VERSION}:${this._aaMode}:${this._debugView}:${this.defines!.WEFT_SHEAR_SLICES}:${this.wash ? 'wash' : ''}`;
   }
 
   override copy(source: WovenFabricMaterial): this {

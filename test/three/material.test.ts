@@ -141,7 +141,25 @@ describe('WovenFabricMaterial in Node', () => {
     expect(() => (m.footprintSlices = 3 as 4)).toThrow(/footprintSlices must be one of 1, 2, 4, got 3/);
     expect(m.footprintSlices).toBe(1);
     expect(m.clone().footprintSlices).toBe(1);
-    expect(new WovenFabricMaterial({ footprintSlices: 2 }).defines!.WEFT_SHEAR_SLICES).toBe(2);
+    expect(new WovenFabricMaterial({ aaMode: 'analytic', footprintSlices: 2 }).defines!.WEFT_SHEAR_SLICES).toBe(2);
+    m.dispose();
+  });
+
+  it('keeps one program for the modes that do not read footprintSlices', () => {
+    const m = new WovenFabricMaterial({ fabric: presets.denim, aaMode: 'none', footprintSlices: 2 });
+    expect(m.footprintSlices).toBe(2);
+    expect(m.defines!.WEFT_SHEAR_SLICES).toBe(4);
+    const key = m.customProgramCacheKey();
+    const version = m.version;
+    m.footprintSlices = 1;
+    expect(m.version).toBe(version);
+    expect(m.customProgramCacheKey()).toBe(key);
+    // The analytic mode takes the option that was set meanwhile; leaving it restores the default.
+    m.aaMode = 'analytic';
+    expect(m.defines!.WEFT_SHEAR_SLICES).toBe(1);
+    m.aaMode = 'lod';
+    expect(m.defines!.WEFT_SHEAR_SLICES).toBe(4);
+    expect(m.clone().footprintSlices).toBe(1);
     m.dispose();
   });
 });
