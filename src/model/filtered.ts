@@ -9,7 +9,7 @@
 //
 // The footprint is the pixel's uv derivatives, as GLSL's dFdx(uv) and dFdy(uv) give them.
 import { D_AshikhminShirley, F_Schlick, Fd_AshikhminShirley } from './brdf.ts';
-import { evaluateFabric, prepareFabric, shadeYarn, shadeYarnD, yarnColors, yarnFrame, yarnNormal, type FabricQuery, type PreparedFabric } from './fabric.ts';
+import { evaluateFabric, prepareFabric, shadeYarnD, yarnColors, yarnFrame, yarnNormal, type FabricQuery, type PreparedFabric } from './fabric.ts';
 import type { FabricParams } from './params.ts';
 import { weaveLookup, type WeaveTable } from './weave.ts';
 import { crimpSlope, fract, hashU32, NOISE_PERIOD, NOISE_PERIOD_BITS, perturbedNormal, YARN_INDEX_BIAS, yarnBrightness, yarnNoise } from './yarn.ts';

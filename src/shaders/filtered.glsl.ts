@@ -597,7 +597,7 @@ void filteredPixel(FabricParams p, highp usampler2D weave, highp usampler2D sat,
     takeEntry(filteredYarn(p, weave, at, extent.x, extent.y, yarnLevel * (sized ? w / max(inside, 1e-30) : 1.0)));
   }
   // Strip level: the slices' bounding box cut at the cell boundaries on the short axis into at
-  // most MAX_STRIPS strips; each strip's share, warp coverage (36 texel fetches a part) and parts'
+  // most MAX_STRIPS strips; each strip's share, warp coverage (9 texel fetches a part) and parts'
   // box from the slices' parts in it. A strip gives two entries, the yarn type resolved along
   // the short axis and the other type.
   bool shortIsU = box.x <= box.y;
