@@ -145,6 +145,13 @@ class Replay:
                     offset += n
                 levels.append(faces)
             self.gl.cube_levels(tex.glo, w, levels)
+        elif t["target"] == "2d_array":
+            dtype = TEXTURE_DTYPES[(t["dtype"], t["integer"])]
+            tex = ctx.texture_array((w, h, t["layers"]), t["components"], self.read(t["file"]), dtype=dtype, alignment=1)
+            tex.repeat_x = t["wrap"][0] != "clamp"
+            tex.repeat_y = t["wrap"][1] != "clamp"
+            if t.get("generateMipmaps"):
+                tex.build_mipmaps()
         else:
             dtype = TEXTURE_DTYPES[(t["dtype"], t["integer"])]
             tex = ctx.texture((w, h), t["components"], self.read(t["file"]), dtype=dtype, alignment=1)

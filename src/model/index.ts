@@ -5,6 +5,7 @@ export * from './brdf.ts';
 export * from './yarn.ts';
 export * from './fabric.ts';
 export * from './filtered.ts';
+export * from './baked.ts';
 export * from './presets.ts';
 export * from './color.ts';
 export * from './vec3.ts';

@@ -4,6 +4,7 @@ import { brdfGlsl } from './brdf.glsl.ts';
 import { weaveGlsl } from './weave.glsl.ts';
 import { yarnGlsl } from './yarn.glsl.ts';
 import { filteredGlsl } from './filtered.glsl.ts';
+import { bakedGlsl } from './baked.glsl.ts';
 import { WASH_MAX_FADE } from '../model/fabric.ts';
 
 export const fabricParamsGlsl = /* glsl */ `
@@ -109,4 +110,5 @@ FabricParams washFabric(FabricParams p, float wash) {
   return o;
 }
 ${filteredGlsl}
+${bakedGlsl}
 `;

@@ -230,7 +230,13 @@ struct FilteredDiffuse {
   vec3 kd;
 };
 
+// A mode with fewer lobes a pixel (the baked mode's BAKED_MAX_LOBES) sizes the lists to them:
+// shorter lists made its pixel a fifth cheaper on SwiftShader.
+#ifdef WEFT_MAX_LOBES
+#define MAX_FILTERED_LOBES WEFT_MAX_LOBES
+#else
 #define MAX_FILTERED_LOBES ${MAX_FILTERED_LOBES}
+#endif
 #define MAX_CELLS_SPANNED ${MAX_CELLS_SPANNED}
 
 struct FilteredPixel {
@@ -527,9 +533,8 @@ float slicesIn(FootprintSlicing sl, vec2 centre, vec4 region) {
   return w;
 }
 
-void filteredPixel(FabricParams p, highp usampler2D weave, highp usampler2D sat, highp sampler2D noiseSums, highp sampler2D crimpEnds, vec2 uv, vec2 dUVdx, vec2 dUVdy) {
-  vec2 tpu = p.threadsPerUnit;
-  FootprintSlicing sl = footprintSlicing(tpu, dUVdx, dUVdy);
+// The pixel with no entries yet (the analytic and the baked modes fill it).
+void clearFilteredPixel(FabricParams p) {
   filteredPx.exponents = vec2(p.exponentAlong, p.exponentAcross);
   filteredPx.lobeCount = 0;
   filteredPx.diffuseCount = 0;
@@ -537,6 +542,12 @@ void filteredPixel(FabricParams p, highp usampler2D weave, highp usampler2D sat,
   filteredPx.meanKd = vec3(0.0);
   filteredPx.meanKs = vec3(0.0);
   filteredPx.meanOcclusion = 0.0;
+}
+
+void filteredPixel(FabricParams p, highp usampler2D weave, highp usampler2D sat, highp sampler2D noiseSums, highp sampler2D crimpEnds, vec2 uv, vec2 dUVdx, vec2 dUVdy) {
+  vec2 tpu = p.threadsPerUnit;
+  FootprintSlicing sl = footprintSlicing(tpu, dUVdx, dUVdy);
+  clearFilteredPixel(p);
   ivec2 size = weaveRepeat(weave);
   float W = float(size.x);
   float H = float(size.y);

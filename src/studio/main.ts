@@ -328,6 +328,7 @@ const aaLabels: Record<AaMode, string> = {
   prefilter: 'seed prefilter (Alg. 1)',
   'lod+prefilter': 'seed LOD + prefilter',
   analytic: 'Weft analytic (1 sample)',
+  baked: 'Weft baked statistics (1 sample)',
 };
 fill($('aa'), aaModes, (v) => aaLabels[v as AaMode], material.aaMode);
 fill($('slices'), FOOTPRINT_SLICE_CHOICES.map(String), (v) => (v === '1' ? '1 (off)' : v), String(material.footprintSlices));

@@ -14,10 +14,11 @@
 //
 // Every fabric parameter is a uniform (or the weave texture): changing one never recompiles.
 import * as THREE from 'three';
-import { assertParams, defaultParams, FOOTPRINT_SLICE_CHOICES, isFootprintSlices, mergeParams, SHEAR_SLICES, type FabricParams, type FootprintSlices, type UvBounds } from '../model/index.ts';
+import { assertParams, BAKED_MAX_LOBES, defaultParams, FOOTPRINT_SLICE_CHOICES, isFootprintSlices, mergeParams, sameBakedInputs, SHEAR_SLICES, type FabricParams, type FootprintSlices, type UvBounds } from '../model/index.ts';
 import { fabricGlsl } from '../shaders/index.ts';
 import {
   createFabricUniformStruct,
+  createBakedTextures,
   createCrimpEndsTexture,
   createNoisePrefixTexture,
   createWeaveSatTexture,
@@ -43,6 +44,9 @@ vFabricTangent = vec4(fabricTl > 0.0 ? fabricT / fabricTl : vec3(0.0), tangent.w
 `;
 
 const fragmentPars = /* glsl */ `
+#if WEFT_AA_MODE == 5
+#define WEFT_MAX_LOBES ${BAKED_MAX_LOBES}
+#endif
 ${fabricGlsl}
 uniform FabricParams fabric;
 uniform highp usampler2D fabricWeave;
@@ -50,6 +54,12 @@ uniform highp usampler2D fabricWeaveSat;
 uniform highp sampler2D fabricNoiseSums;
 uniform highp sampler2D fabricCrimpEnds;
 uniform float fabricIblRoughness;
+#if WEFT_AA_MODE == 5
+uniform highp sampler2DArray fabricBaked0;
+uniform highp sampler2DArray fabricBaked1;
+uniform highp sampler2DArray fabricBaked2;
+uniform highp sampler2DArray fabricBaked3;
+#endif
 #ifdef WEFT_WASH
 uniform sampler2D fabricWash;
 // garment uv -> wash texture st: st = uv * xy + zw
@@ -70,7 +80,7 @@ varying vec4 vFabricTangent;
 #ifndef WEFT_DEBUG_VIEW
 #define WEFT_DEBUG_VIEW 0
 #endif
-// WEFT_AA_MODE: 0 none, 1 lod, 2 prefilter, 3 lod+prefilter, 4 analytic (aaModes).
+// WEFT_AA_MODE: 0 none, 1 lod, 2 prefilter, 3 lod+prefilter, 4 analytic, 5 baked (aaModes).
 vec2 fabricDuvDx;   // the pixel footprint: uv derivatives (taken in uniform control flow)
 vec2 fabricDuvDy;
 float fabricAlpha;  // the seed's LOD alpha (mode 1)
@@ -115,7 +125,7 @@ void RE_Direct_WovenFabric(const in IncidentLight directLight, const in vec3 geo
   uvec2 px = uvec2(gl_FragCoord.xy);
   vec3 radiance = evaluateFabricPrefilter(fabricPx, fabricWeave, vUv, wi, wo, fabricDuvDx, fabricDuvDy,
                                           length(vViewPosition), px.x + 65536u * px.y, WEFT_AA_MODE == 3);
-#elif WEFT_AA_MODE == 4
+#elif WEFT_AA_MODE == 4 || WEFT_AA_MODE == 5
   vec3 radiance = shadeFilteredPixel(fabricPx.fresnelF0, wi, wo);
 #else
   vec3 radiance = yarnBrdf(fabricPx, fabricSample, fabricN, wi, wo) * max(dot(fabricN, wi), 0.0);
@@ -157,7 +167,7 @@ fabricDuvDy = dFdy(vUv);
 
   vec3 kd;
   vec3 ks;
-#if WEFT_AA_MODE != 4
+#if WEFT_AA_MODE < 4
   // The centre sample (the analytic mode has its filtered yarns instead).
   fabricSample = weaveLookup(fabricWeave, fabricPx.threadsPerUnit, vUv);
   fabricN = yarnNormal(fabricPx, fabricSample);
@@ -175,6 +185,9 @@ fabricDuvDy = dFdy(vUv);
 #elif WEFT_AA_MODE == 4
   // The entries' weighted means (the weights sum to 1).
   filteredPixel(fabricPx, fabricWeave, fabricWeaveSat, fabricNoiseSums, fabricCrimpEnds, vUv, fabricDuvDx, fabricDuvDy);
+  filteredMeans(iblN, kd, ks, iblOcclusion);
+#elif WEFT_AA_MODE == 5
+  bakedPixel(fabricPx, fabricWeave, fabricNoiseSums, fabricBaked0, fabricBaked1, fabricBaked2, fabricBaked3, vUv, fabricDuvDx, fabricDuvDy);
   filteredMeans(iblN, kd, ks, iblOcclusion);
 #endif
 
@@ -197,9 +210,11 @@ fabricDuvDy = dFdy(vUv);
  *  - lod: the seed's two-level LOD (section 4.1, eq. 5);
  *  - prefilter: the seed's Algorithm 1, adaptive jittered supersampling in the shader;
  *  - lod+prefilter: both (the seed's Table 1 configuration);
- *  - analytic: Weft's footprint-prefiltered model, one shading sample per pixel.
+ *  - analytic: Weft's footprint-prefiltered model, one shading sample per pixel;
+ *  - baked: the pattern's normal statistics baked into mipmapped textures (src/model/baked.ts),
+ *    one shading sample per pixel, two widened lobes.
  */
-export const aaModes = ['none', 'lod', 'prefilter', 'lod+prefilter', 'analytic'] as const;
+export const aaModes = ['none', 'lod', 'prefilter', 'lod+prefilter', 'analytic', 'baked'] as const;
 export type AaMode = (typeof aaModes)[number];
 
 /** Debug views (a define): `lod` paints the LOD level / footprint per pixel (the seed's Fig. 4). */
@@ -212,7 +227,7 @@ const debugFragment = /* glsl */ `
 #include <opaque_fragment>
 #if WEFT_DEBUG_VIEW == 1
 {
-#if WEFT_AA_MODE == 4
+#if WEFT_AA_MODE >= 4
   vec2 fpBox = footprintBox(fabric.threadsPerUnit, fabricDuvDx, fabricDuvDy);
   float fpCells = max(fpBox.x, fpBox.y);
   float t = clamp((log2(max(fpCells, 1e-6)) + 6.0) / 8.0, 0.0, 1.0);
@@ -259,12 +274,19 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
     fabricIblRoughness: { value: number };
     fabricWash: { value: THREE.Texture | null };
     fabricWashTransform: { value: THREE.Vector4 };
+    fabricBaked0: { value: THREE.DataArrayTexture | null };
+    fabricBaked1: { value: THREE.DataArrayTexture | null };
+    fabricBaked2: { value: THREE.DataArrayTexture | null };
+    fabricBaked3: { value: THREE.DataArrayTexture | null };
   };
 
   private _aaMode: AaMode = 'none';
   private _washBounds: UvBounds = { uMin: 0, uMax: 1, vMin: 0, vMax: 1 };
   private _debugView: DebugView = 'none';
   private _footprintSlices: FootprintSlices = SHEAR_SLICES;
+  /** What the baked textures were made from, and whether as half floats. */
+  private _baked: { params: FabricParams; half: boolean } | null = null;
+  private _bakedHalf = false;
 
   constructor(parameters: WovenFabricMaterialParameters = {}) {
     const { fabric, aaMode, debugView, footprintSlices, ...standard } = parameters;
@@ -282,6 +304,10 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
       fabricIblRoughness: { value: iblRoughness(params) },
       fabricWash: { value: null },
       fabricWashTransform: { value: new THREE.Vector4(1, 1, 0, 0) },
+      fabricBaked0: { value: null },
+      fabricBaked1: { value: null },
+      fabricBaked2: { value: null },
+      fabricBaked3: { value: null },
     };
     // Standard-material properties that the fabric shading replaces are pinned so that three's
     // bookkeeping (transmission, metalness maps) stays out of the way.
@@ -316,6 +342,36 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
   set aaMode(mode: AaMode) {
     this._aaMode = this.setIndexDefine('WEFT_AA_MODE', 'aaMode', aaModes, mode);
     this.syncSlicesDefine();
+    this.syncBaked();
+  }
+
+  /**
+   * The baked mode's statistics: baked when the mode is first chosen, and again when a parameter
+   * they depend on changes (BAKED_INPUTS; the colours, exponents and density need none) or the
+   * texture format must change (onBeforeRender). Other modes bake nothing; leaving the baked mode
+   * keeps its textures until dispose().
+   */
+  private syncBaked(): void {
+    if (this._aaMode !== 'baked') return;
+    const u = this.fabricUniforms;
+    const b = this._baked;
+    if (b && u.fabricBaked0.value && b.half === this._bakedHalf && sameBakedInputs(b.params, this._fabric)) return;
+    const textures = createBakedTextures(this._fabric, this._bakedHalf);
+    this.bakedSlots().forEach((slot, k) => {
+      slot.value?.dispose();
+      slot.value = textures[k];
+    });
+    this._baked = { params: this._fabric, half: this._bakedHalf };
+  }
+
+  private bakedSlots(): { value: THREE.DataArrayTexture | null }[] {
+    const u = this.fabricUniforms;
+    return [u.fabricBaked0, u.fabricBaked1, u.fabricBaked2, u.fabricBaked3];
+  }
+
+  /** The baked textures bound (null outside the baked mode until it is first chosen); for tests and tools. */
+  get bakedTextures(): (THREE.DataArrayTexture | null)[] {
+    return this.bakedSlots().map((s) => s.value);
   }
 
   /** The slices compiled in: footprintSlices in the analytic mode, which alone reads them; else the default. */
@@ -400,6 +456,7 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
       this.fabricUniforms.fabricCrimpEnds.value.dispose();
       this.fabricUniforms.fabricCrimpEnds.value = createCrimpEndsTexture(r.params);
     }
+    this.syncBaked();
     return this;
   }
 
@@ -424,11 +481,32 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
    * MikkTSpace-style tangents when it can have them, else zeros (the shader then derives the
    * frame from screen-space derivatives). Runs once per geometry.
    */
-  override onBeforeRender(_r: THREE.WebGLRenderer, _s: THREE.Scene, _c: THREE.Camera, geometry: THREE.BufferGeometry): void {
+  override onBeforeRender(renderer: THREE.WebGLRenderer, _s: THREE.Scene, _c: THREE.Camera, geometry: THREE.BufferGeometry): void {
+    if (this._aaMode === 'baked') this.checkBakedSupport(renderer);
     if (geometry.attributes.tangent) return;
     const a = geometry.attributes;
     if (geometry.index && a.position && a.normal && a.uv) geometry.computeTangents();
     else geometry.setAttribute('tangent', new THREE.BufferAttribute(new Float32Array(a.position.count * 4), 4));
+  }
+
+  /**
+   * The baked mode's GPU needs: colour-renderable float textures (EXT_color_buffer_float) for the
+   * GPU to build their mip chain; linear filtering of 32-bit floats (OES_texture_float_linear),
+   * else half floats. Without the first the material says so once and falls back to the analytic
+   * mode, which needs neither.
+   */
+  private checkBakedSupport(renderer: THREE.WebGLRenderer): void {
+    const ext = renderer.extensions;
+    if (!ext.has('EXT_color_buffer_float')) {
+      console.warn('WovenFabricMaterial: the baked mode needs the WebGL2 extension EXT_color_buffer_float (to mipmap its statistics), which this GPU lacks; using the analytic mode instead.');
+      this.aaMode = 'analytic';
+      return;
+    }
+    const half = !ext.has('OES_texture_float_linear');
+    if (half !== this._bakedHalf) {
+      this._bakedHalf = half;
+      this.syncBaked();
+    }
   }
 
   override customProgramCacheKey(): string {
@@ -452,6 +530,11 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
     this.fabricUniforms.fabricWeaveSat.value.dispose();
     this.fabricUniforms.fabricNoiseSums.value.dispose();
     this.fabricUniforms.fabricCrimpEnds.value.dispose();
+    for (const slot of this.bakedSlots()) {
+      slot.value?.dispose();
+      slot.value = null;
+    }
+    this._baked = null;
     super.dispose();
   }
 }

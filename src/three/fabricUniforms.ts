@@ -1,7 +1,7 @@
 // Fabric parameters -> GPU state: the FabricParams uniform struct and the weave-table texture.
 // Both are derived from the model (prepareFabric, buildWeaveTable), never retyped.
 import * as THREE from 'three';
-import { buildWeaveTable, fabricBack, fabricStatistics, hexToLinear, noisePrefixTable, packWeaveSat, patternSize, type FabricParams, type WeaveTable } from '../model/index.ts';
+import { BAKED_CHANNELS, bakedStatisticsOf, buildWeaveTable, fabricBack, fabricStatistics, hexToLinear, noisePrefixTable, packWeaveSat, patternSize, type FabricParams, type WeaveTable } from '../model/index.ts';
 
 export interface FabricUniformStruct {
   threadsPerUnit: THREE.Vector2;
@@ -150,4 +150,45 @@ export function createCrimpEndsTexture(p: FabricParams): THREE.DataTexture {
   data.set(face);
   data.set(back, face.length);
   return texelFetchTexture(data, face.length / 2, 2, THREE.RGFormat, THREE.FloatType, 'RG32F');
+}
+
+/** Textures of the baked mode (src/model/baked.ts): four RGBA channels each. */
+export const BAKED_TEXTURES = BAKED_CHANNELS / 4;
+
+/**
+ * The baked mode's statistics (bakeFabricStatistics) as BAKED_TEXTURES RGBA 2D-array textures of
+ * two layers (the face, the back), texture k holding channels 4k to 4k + 3. Level 0 is uploaded;
+ * the GPU builds the mip chain (generateMipmap: a 2 x 2 box filter on these power-of-two sizes,
+ * as bakedMipChain), which needs a colour-renderable format (EXT_color_buffer_float). RGBA32F by
+ * default, which linear filtering needs OES_texture_float_linear for; `half` gives RGBA16F,
+ * filterable everywhere, whose 11-bit mantissa leaves the moments' variances an absolute error
+ * near 1e-4 (the material picks it where the extension is missing).
+ */
+export function createBakedTextures(p: FabricParams, half = false): THREE.DataArrayTexture[] {
+  const level0 = bakedStatisticsOf(p).levels[0];
+  const texels = level0.width * level0.height * 2;
+  const out: THREE.DataArrayTexture[] = [];
+  for (let k = 0; k < BAKED_TEXTURES; k++) {
+    const data = half ? new Uint16Array(texels * 4) : new Float32Array(texels * 4);
+    for (let i = 0; i < texels; i++) {
+      for (let c = 0; c < 4; c++) {
+        const v = level0.data[i * BAKED_CHANNELS + 4 * k + c];
+        data[i * 4 + c] = half ? THREE.DataUtils.toHalfFloat(v) : v;
+      }
+    }
+    const tex = new THREE.DataArrayTexture(data, level0.width, level0.height, 2);
+    tex.format = THREE.RGBAFormat;
+    tex.type = half ? THREE.HalfFloatType : THREE.FloatType;
+    tex.internalFormat = half ? 'RGBA16F' : 'RGBA32F';
+    tex.wrapS = THREE.RepeatWrapping;
+    tex.wrapT = THREE.RepeatWrapping;
+    tex.minFilter = THREE.LinearMipmapLinearFilter;
+    tex.magFilter = THREE.LinearFilter;
+    tex.generateMipmaps = true;
+    tex.flipY = false;
+    tex.unpackAlignment = 1;
+    tex.needsUpdate = true;
+    out.push(tex);
+  }
+  return out;
 }

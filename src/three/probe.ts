@@ -4,7 +4,7 @@
 import * as THREE from 'three';
 import type { FabricParams } from '../model/index.ts';
 import { fabricGlsl } from '../shaders/index.ts';
-import { createCrimpEndsTexture, createFabricUniformStruct, createNoisePrefixTexture, createWeaveSatTexture, updateWeaveTexture, writeFabricUniforms } from './fabricUniforms.ts';
+import { createBakedTextures, createCrimpEndsTexture, createFabricUniformStruct, createNoisePrefixTexture, createWeaveSatTexture, updateWeaveTexture, writeFabricUniforms } from './fabricUniforms.ts';
 
 export interface ProbeCase {
   uv: [number, number];
@@ -48,9 +48,10 @@ export function runProbe(renderer: THREE.WebGLRenderer, params: FabricParams, ca
   const sat = createWeaveSatTexture(params);
   const noiseSums = createNoisePrefixTexture();
   const crimpEnds = createCrimpEndsTexture(params);
+  const baked = createBakedTextures(params);
   const material = new THREE.RawShaderMaterial({
     glslVersion: THREE.GLSL3,
-    uniforms: { fabric: { value: fabric }, fabricWeave: { value: weave }, fabricWeaveSat: { value: sat }, fabricNoiseSums: { value: noiseSums }, fabricCrimpEnds: { value: crimpEnds }, probeInput: { value: inputTex }, probeRows: { value: rows } },
+    uniforms: { fabric: { value: fabric }, fabricWeave: { value: weave }, fabricWeaveSat: { value: sat }, fabricNoiseSums: { value: noiseSums }, fabricCrimpEnds: { value: crimpEnds }, fabricBaked0: { value: baked[0] }, fabricBaked1: { value: baked[1] }, fabricBaked2: { value: baked[2] }, fabricBaked3: { value: baked[3] }, probeInput: { value: inputTex }, probeRows: { value: rows } },
     vertexShader: /* glsl */ `
       in vec3 position;
       void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }`,
@@ -64,6 +65,10 @@ export function runProbe(renderer: THREE.WebGLRenderer, params: FabricParams, ca
       uniform highp usampler2D fabricWeaveSat;
       uniform highp sampler2D fabricNoiseSums;
       uniform highp sampler2D fabricCrimpEnds;
+      uniform highp sampler2DArray fabricBaked0;
+      uniform highp sampler2DArray fabricBaked1;
+      uniform highp sampler2DArray fabricBaked2;
+      uniform highp sampler2DArray fabricBaked3;
       uniform highp sampler2D probeInput;
       uniform int probeRows;
       out vec4 outColor;
@@ -108,6 +113,7 @@ export function runProbe(renderer: THREE.WebGLRenderer, params: FabricParams, ca
     weave.dispose();
     sat.dispose();
     noiseSums.dispose();
+    for (const t of baked) t.dispose();
     crimpEnds.dispose();
   }
 }

@@ -222,11 +222,11 @@ describe('weft bench speed --scaling and --export-gpu, end to end', () => {
   it('exports the compiled GLSL ES 3.00 of every variant with its uniforms, textures and geometry', async () => {
     const dir = mkdtempSync(join(tmpdir(), 'weft-export-'));
     const { io } = capturingIo();
-    await runSpeedBench(options({ exportGpu: dir, variants: 'standard,analytic,ssaa2', width: '64', height: '36' }), io);
+    await runSpeedBench(options({ exportGpu: dir, variants: 'standard,analytic,baked,ssaa2', width: '64', height: '36' }), io);
     const manifest = JSON.parse(readFileSync(join(dir, 'manifest.json'), 'utf8')) as GpuManifest;
     expect(manifestProblems(manifest, (p) => existsSync(join(dir, p)))).toEqual([]);
     // ssaa2 supersamples `none`, which is captured for it.
-    expect(manifest.variants.map((v) => v.name)).toEqual(['standard', 'analytic', 'none', 'ssaa2']);
+    expect(manifest.variants.map((v) => v.name)).toEqual(['standard', 'analytic', 'baked', 'none', 'ssaa2']);
     const fabric = manifest.programs.find((p) => p.name === 'WovenFabricMaterial (aaMode analytic)')!;
     const frag = readFileSync(join(dir, fabric.fragment), 'utf8');
     expect(frag).toMatch(/^#version 300 es\n/);
@@ -239,6 +239,10 @@ describe('weft bench speed --scaling and --export-gpu, end to end', () => {
     const weaveTex = manifest.textures.find((t) => t.id === cloth.textures.find((t) => t.unit === weave.value[0])!.texture)!;
     expect(weaveTex).toMatchObject({ dtype: 'u2', components: 4, integer: true });
     expect(manifest.textures.some((t) => t.target === 'cube' && t.levels > 1)).toBe(true); // the PMREM environment
+    // The baked mode's statistics: two-layer arrays whose mip chain the harness builds, as the GPU did.
+    const baked = manifest.textures.filter((t) => t.target === '2d_array');
+    expect(baked.length).toBe(4);
+    for (const t of baked) expect(t).toMatchObject({ layers: 2, generateMipmaps: true, minFilter: 'linear_mipmap_linear', dtype: 'f4', components: 4, wrap: ['repeat', 'repeat'] });
     expect(manifest.shadow!.draws.length).toBeGreaterThan(0);
     expect(manifest.bytes).toBeLessThan(EXPORT_LIMIT_BYTES);
   }, 300_000);

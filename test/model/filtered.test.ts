@@ -6,31 +6,7 @@ import {
   yarnBrightness, yarnNoise, footprintSlice, footprintSlicing, SHEAR_SLICES, SHEAR_START,
   boundingBox, cellsSpanned, crimpOverRange, crimpSlope, footprintSliceBoxes, MAX_CELLS_SPANNED, sliceParts,
 } from '../../src/model/index.ts';
-
-const isotropic = (cellsPerPixel: number, p: FabricParams): Footprint => ({
-  dUVdx: [cellsPerPixel / p.threadsPerUnitU, 0],
-  dUVdy: [0, cellsPerPixel / p.threadsPerUnitV],
-});
-
-/** Brute-force box average of evaluateFabric over the footprint box (n x n stratified midpoints). */
-function boxAverage(p: FabricParams, uv: [number, number], fp: Footprint, wi: Vec3, wo: Vec3, n = 160): Vec3 {
-  const bu = Math.abs(fp.dUVdx[0]) + Math.abs(fp.dUVdy[0]);
-  const bv = Math.abs(fp.dUVdx[1]) + Math.abs(fp.dUVdy[1]);
-  const sum: Vec3 = [0, 0, 0];
-  for (let a = 0; a < n; a++) {
-    for (let b = 0; b < n; b++) {
-      const e = evaluateFabric(p, { uv: [uv[0] + bu * ((a + 0.5) / n - 0.5), uv[1] + bv * ((b + 0.5) / n - 0.5)], wi, wo });
-      sum[0] += e[0]; sum[1] += e[1]; sum[2] += e[2];
-    }
-  }
-  return sum.map((v) => v / (n * n)) as Vec3;
-}
-
-const dirs: [Vec3, Vec3][] = [
-  [normalize([0.3, 0.2, 1]), normalize([-0.2, 0.1, 1])],
-  [normalize([0.6, -0.1, 0.5]), normalize([-0.5, 0.3, 0.7])],
-  [normalize([0, 0.7, 0.6]), normalize([0, -0.8, 0.5])],
-];
+import { boxAverage, dirs, isotropic } from '../helpers/footprint.ts';
 
 describe('box-filtered sawtooth', () => {
   it('matches brute-force averages of 2 fract(t) - 1 and its variance', () => {

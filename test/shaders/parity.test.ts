@@ -4,7 +4,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { rng } from '../helpers/rng.ts';
 import { startHarness, type Harness } from '../../src/cli/harness.ts';
 import {
-  evaluateFabric, evaluateFabricFiltered, fabricBack, evaluateFabricLod, evaluateFabricPrefilter,
+  evaluateFabric, evaluateFabricBaked, evaluateFabricFiltered, fabricBack, evaluateFabricLod, evaluateFabricPrefilter,
   prepareFabric, presetNames, presets, weaveLookup, fract, type FabricParams, type Footprint,
 } from '../../src/model/index.ts';
 import type { ProbeCaseJson } from '../../src/cli/page/api.ts';
@@ -148,6 +148,16 @@ describe('GPU parity of the filtered modes', () => {
     prefilter: {
       glsl: 'return evaluateFabricPrefilter(fabric, fabricWeave, uv, wi, wo, dUVdx, dUVdy, 1.5, uint(gl_FragCoord.x) + 7u, false);',
       ref: (p: FabricParams, c: ProbeCaseJson, fp: Footprint, k: number) => evaluateFabricPrefilter(p, c, fp, 1.5, (k % 1024) + 7, false),
+    },
+    baked: {
+      glsl: 'return evaluateFabricBaked(fabric, fabricWeave, fabricNoiseSums, fabricBaked0, fabricBaked1, fabricBaked2, fabricBaked3, uv, wi, wo, dUVdx, dUVdy);',
+      ref: (p: FabricParams, c: ProbeCaseJson, fp: Footprint) => evaluateFabricBaked(p, c, fp),
+    },
+    'baked, back face': {
+      // The face's bake, its layer 1; the reference bakes the back's params, whose layer 0 is the same.
+      glsl: 'fabricBack = true; return evaluateFabricBaked(fabric, fabricWeave, fabricNoiseSums, fabricBaked0, fabricBaked1, fabricBaked2, fabricBaked3, uv, wi, wo, dUVdx, dUVdy);',
+      ref: (p: FabricParams, c: ProbeCaseJson, fp: Footprint) => evaluateFabricBaked(p, c, fp),
+      back: true,
     },
     'none, back face': { glsl: 'fabricBack = true; return evaluateFabric(fabric, fabricWeave, uv, wi, wo);', ref: (p: FabricParams, c: ProbeCaseJson) => evaluateFabric(p, c), back: true },
     'analytic, back face': {

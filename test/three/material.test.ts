@@ -30,7 +30,7 @@ describe('WovenFabricMaterial in a browser', () => {
 
   it('compiles one program per define set: switching every material of every anti-aliasing mode through every preset adds no program', async () => {
     const r = await harness.page.evaluate((fabrics) => window.weftSpeed!.presetSwitchPrograms(fabrics), Object.values(presets));
-    expect(r.modes).toEqual(['none', 'lod', 'prefilter', 'lod+prefilter', 'analytic']);
+    expect(r.modes).toEqual(['none', 'lod', 'prefilter', 'lod+prefilter', 'analytic', 'baked']);
     // At least one program per mode (plus three's depth and the box's and floor's).
     expect(r.programsBefore).toBeGreaterThanOrEqual(r.modes.length);
     expect(r.programsAfter).toBe(r.programsBefore);
@@ -56,14 +56,14 @@ describe('WovenFabricMaterial in a browser', () => {
     const above = { position: [0, 0.3, 0], target: [0, 0, -1.6] } as FabricRenderParams['camera'];
     const below = { position: [0, -0.3, 0], target: [0, 0, -1.6] } as FabricRenderParams['camera'];
 
-    async function render(side: 'front' | 'back' | 'double', aaMode: 'none' | 'analytic') {
+    async function render(side: 'front' | 'back' | 'double', aaMode: 'none' | 'analytic' | 'baked') {
       const params: FabricRenderParams = { fabric: presets.denim, scene: 'plane', distance: 'near', aaMode, side, mask: true, cameras: [above!, below!] };
       const r = await harness.render({ width: 96, height: 64, scene: 'fabric', toneMapping: 'neutral', params });
       const b = r.batch!;
       return [0, 1].map((k) => clothMean(decodePng(Buffer.from(b.images[0]![k]!, 'base64')), unpackMask(b.masks![k]!, 96, 64)));
     }
 
-    it.each(['none', 'analytic'] as const)('denim shows its indigo face from above and its white weft back from below (%s)', async (aaMode) => {
+    it.each(['none', 'analytic', 'baked'] as const)('denim shows its indigo face from above and its white weft back from below (%s)', async (aaMode) => {
       const [face, back] = await render('double', aaMode);
       expect(face!.pixels).toBeGreaterThan(96 * 64 * 0.3);
       expect(back!.pixels).toBeGreaterThan(96 * 64 * 0.3);
@@ -161,5 +161,35 @@ describe('WovenFabricMaterial in Node', () => {
     expect(m.defines!.WEFT_SHEAR_SLICES).toBe(4);
     expect(m.clone().footprintSlices).toBe(1);
     m.dispose();
+  });
+
+  it('bakes its statistics only in the baked mode, again only when the pattern or yarn geometry changes, and frees them on dispose', () => {
+    const m = new WovenFabricMaterial({ fabric: presets.denim, aaMode: 'analytic' });
+    expect(m.bakedTextures).toEqual([null, null, null, null]);
+    m.aaMode = 'baked';
+    const first = m.bakedTextures;
+    expect(first.every((t) => t !== null)).toBe(true);
+    // Two layers (face, back), 64 x 64 for denim's 4 x 4 cells, mipmapped by the GPU.
+    expect([first[0]!.image.width, first[0]!.image.height, first[0]!.image.depth]).toEqual([64, 64, 2]);
+    expect(first[0]!.generateMipmaps).toBe(true);
+    // Colours, exponents and density are uniforms: the same textures.
+    m.setFabric({ warpDiffuse: '#aa2200', exponentAlong: 40, threadsPerUnitU: 500 });
+    expect(m.bakedTextures).toEqual(first);
+    // Leaving the mode and coming back keeps them too.
+    m.aaMode = 'none';
+    m.aaMode = 'baked';
+    expect(m.bakedTextures).toEqual(first);
+    // The yarn geometry changes them.
+    const disposed: unknown[] = [];
+    first.forEach((t) => t!.addEventListener('dispose', () => disposed.push(t)));
+    m.setFabric({ yarnCrimp: 0.2 });
+    expect(m.bakedTextures.every((t, k) => t !== null && t !== first[k])).toBe(true);
+    expect(disposed.length).toBe(4);
+    // A bad change is refused and bakes nothing.
+    const now = m.bakedTextures;
+    expect(() => m.setFabric({ fibreCurvature: -1 })).toThrow(/fibreCurvature/);
+    expect(m.bakedTextures).toEqual(now);
+    m.dispose();
+    expect(m.bakedTextures).toEqual([null, null, null, null]);
   });
 });

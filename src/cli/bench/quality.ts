@@ -35,7 +35,7 @@ import { flicker, maskCount, maskRows, rmseOverMask, ssimOverMask, unpackMask, t
 import { errorVsDistanceSvg, qualityMarkdown } from './report.ts';
 
 /** The modes of quality.json, in MEASURE's order. */
-export const QUALITY_MODES = ['none', 'lod', 'prefilter', 'lod+prefilter', 'analytic', 'analytic1', 'analytic+msaa', 'ssaa2', 'ssaa4', 'msaa', 'fxaa', 'smaa'] as const;
+export const QUALITY_MODES = ['none', 'lod', 'prefilter', 'lod+prefilter', 'analytic', 'analytic1', 'baked', 'analytic+msaa', 'ssaa2', 'ssaa4', 'msaa', 'fxaa', 'smaa'] as const;
 export type QualityMode = (typeof QUALITY_MODES)[number];
 
 export const QUALITY_PRESETS: readonly PresetName[] = ['denim', 'redTwill', 'satin5', 'plain'];
@@ -321,7 +321,7 @@ function orderedVariants(modes: readonly QualityMode[], refSsaa: number): Array<
   const list: Array<{ key: QualityMode | 'reference'; variant: FabricVariant }> = [
     { key: 'reference', variant: { aaMode: 'none', ssaa: refSsaa, post: 'none' } },
   ];
-  const order = ['none', 'lod', 'prefilter', 'lod+prefilter', 'analytic'];
+  const order = ['none', 'lod', 'prefilter', 'lod+prefilter', 'analytic', 'baked'];
   const sorted = [...modes].sort((a, b) => order.indexOf(modeVariant(a).aaMode) - order.indexOf(modeVariant(b).aaMode));
   for (const m of sorted) list.push({ key: m, variant: modeVariant(m) });
   return list;
@@ -341,6 +341,7 @@ const GRID_LABEL: Record<QualityMode | 'reference', string> = {
   'lod+prefilter': 'lod+prefilter',
   analytic: 'analytic',
   analytic1: 'analytic, 1 slice',
+  baked: 'baked',
   'analytic+msaa': 'analytic + msaa 4x',
   ssaa2: 'ssaa 2x2',
   ssaa4: 'ssaa 4x4',

@@ -23,7 +23,7 @@ function goalLines(r: QualityReport): string[] {
   const o = r.options;
   const lines: string[] = [];
   const groups = o.scenes.flatMap((scene) => o.presets.map((preset) => ({ scene, preset })));
-  for (const mode of ['analytic', 'analytic+msaa', 'analytic1'] as const) {
+  for (const mode of ['analytic', 'analytic+msaa', 'analytic1', 'baked'] as const) {
     if (!o.modes.includes(mode) || !o.modes.includes('ssaa4')) continue;
     const far = o.distances.filter((d) => d !== 'near');
     let ok = 0;
@@ -41,25 +41,27 @@ function goalLines(r: QualityReport): string[] {
     }
     lines.push(`- \`${mode}\` RMSE below \`ssaa4\`'s at mid and far: ${ok} of ${n}${fails.length ? ` (not: ${fails.join(', ')})` : ''}`);
   }
-  if (o.modes.includes('analytic') && o.modes.includes('none') && o.distances.includes('near')) {
+  for (const mode of ['analytic', 'baked'] as const) {
+    if (!o.modes.includes(mode) || !o.modes.includes('none') || !o.distances.includes('near')) continue;
     let ok = 0;
     let n = 0;
     const fails: string[] = [];
     for (const g of groups) {
-      const a = find(r.rows, g.scene, g.preset, 'near', 'analytic')?.rmse;
+      const a = find(r.rows, g.scene, g.preset, 'near', mode)?.rmse;
       const z = find(r.rows, g.scene, g.preset, 'near', 'none')?.rmse;
       if (a === null || a === undefined || z === null || z === undefined) continue;
       n++;
       if (a <= 1.1 * z) ok++;
       else fails.push(`${g.scene}/${g.preset} (${(a / z).toFixed(2)}x)`);
     }
-    lines.push(`- \`analytic\` RMSE at near within 10 % of \`none\`'s: ${ok} of ${n}${fails.length ? ` (not: ${fails.join(', ')})` : ''}`);
+    lines.push(`- \`${mode}\` RMSE at near within 10 % of \`none\`'s: ${ok} of ${n}${fails.length ? ` (not: ${fails.join(', ')})` : ''}`);
   }
-  const af = r.flicker.filter((f) => f.mode === 'analytic');
-  if (af.length) {
+  for (const mode of ['analytic', 'baked'] as const) {
+    const af = r.flicker.filter((f) => f.mode === mode);
+    if (!af.length) continue;
     const ok = af.filter((f) => f.flicker_ratio !== null && f.flicker_ratio <= 1.25);
     lines.push(
-      `- \`analytic\` flicker at most 1.25 x the reference's: ${ok.length} of ${af.length} (${af.map((f) => `${f.scene}/${f.preset} ${fmt(f.flicker_ratio, 2)}`).join(', ')})`,
+      `- \`${mode}\` flicker at most 1.25 x the reference's: ${ok.length} of ${af.length} (${af.map((f) => `${f.scene}/${f.preset} ${fmt(f.flicker_ratio, 2)}`).join(', ')})`,
     );
   }
   return lines;
@@ -141,6 +143,7 @@ export const PALETTE: Record<QualityMode, string> = {
   'lod+prefilter': '#e377c2',
   analytic: '#2ca02c',
   analytic1: '#8c6d31',
+  baked: '#17a589',
   'analytic+msaa': '#98df8a',
   ssaa2: '#9ecae1',
   ssaa4: '#1f77b4',

@@ -18,6 +18,7 @@ const COLOURS: Readonly<Record<SpeedVariant, string>> = {
   lod: PALETTE.lod,
   analytic: PALETTE.analytic,
   analytic1: PALETTE.analytic1,
+  baked: PALETTE.baked,
   ssaa2: PALETTE.ssaa2,
   ssaa4: PALETTE.ssaa4,
 };
@@ -33,6 +34,7 @@ const LABELS: Readonly<Record<SpeedVariant, string>> = {
   lod: 'Weft lod (seed, eq. 5)',
   analytic: 'Weft analytic',
   analytic1: 'Weft analytic, 1 slice',
+  baked: 'Weft baked',
   ssaa2: 'ssaa 2 x 2 of none',
   ssaa4: 'ssaa 4 x 4 of none',
 };
@@ -74,7 +76,7 @@ function goalLines(run: SizeRun): string[] {
     const y = m(b);
     if (x !== null && y !== null && y > 0) lines.push(`- ${text(x / y)}`);
   };
-  for (const a of ['analytic', 'analytic1'] as const) {
+  for (const a of ['analytic', 'analytic1', 'baked'] as const) {
     check(a, 'standard', (r) => `\`${a}\` / \`standard\` = ${r.toFixed(2)} (goal: at most 1.5; ${r <= 1.5 ? 'met' : 'not met'})`);
     check(a, 'physical', (r) => `\`${a}\` / \`physical\` = ${r.toFixed(2)} (goal: at most 1; ${r <= 1 ? 'met' : 'not met'})`);
     check('prefilter', a, (r) => `\`prefilter\` (none + prefilter) / \`${a}\` = ${r.toFixed(2)} (goal: at least 4; ${r >= 4 ? 'met' : 'not met'})`);

@@ -468,7 +468,7 @@ async function runScaling(options: SpeedBenchOptions, session: Session, io: Benc
 /** Seconds a run should take on this project's 2-core SwiftShader machine at 1024 x 1024 (a planning figure). */
 export function estimateSeconds(o: Omit<SpeedBenchOptions, 'out'>): number {
   // Frame cost in 1024 x 1024 'standard' frames, measured on the drape (mid): about 0.45 s each.
-  const cost: Record<SpeedVariant, number> = { basic: 0.9, lambert: 0.95, standard: 1, physical: 1.25, none: 1.05, prefilter: 1.8, 'lod+prefilter': 1.8, lod: 1.1, analytic: 9, analytic1: 2.7, ssaa2: 4.3, ssaa4: 16 };
+  const cost: Record<SpeedVariant, number> = { basic: 0.9, lambert: 0.95, standard: 1, physical: 1.25, none: 1.05, prefilter: 1.8, 'lod+prefilter': 1.8, lod: 1.1, analytic: 9, analytic1: 2.7, baked: 2, ssaa2: 4.3, ssaa4: 16 };
   const frameS = (variants: SpeedVariant[], s: SpeedSize) => variants.reduce((a, v) => a + cost[v], 0) * 0.45 * Math.max(0.05, (s.width * s.height) / 1024 ** 2);
   const setupS = 20;
   if (o.mode === 'export') return setupS;

@@ -114,7 +114,7 @@ export interface FabricRenderParams {
   /** Image-based light from three's RoomEnvironment (default true). */
   environment?: boolean;
   /** The material's anti-aliasing mode (src/three/WovenFabricMaterial.ts aaModes; default 'none'). */
-  aaMode?: 'none' | 'lod' | 'prefilter' | 'lod+prefilter' | 'analytic';
+  aaMode?: 'none' | 'lod' | 'prefilter' | 'lod+prefilter' | 'analytic' | 'baked';
   /** The material's footprintSlices: 1, 2 or 4 (default 4). */
   footprintSlices?: number;
   /** The material's debug view (default 'none'). */

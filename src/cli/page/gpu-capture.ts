@@ -220,7 +220,7 @@ class FrameRecorder {
     return t.id;
   }
 
-  /** The texture bound at each sampler's unit (2D and cube textures: all the fabric scenes use). */
+  /** The texture bound at each sampler's unit (2D, 2D-array and cube textures: all the fabric scenes use). */
   private boundTextures(uniforms: ExportUniform[]): ExportDraw['textures'] {
     const gl = this.gl;
     const saved = gl.getParameter(gl.ACTIVE_TEXTURE) as number;
@@ -229,10 +229,12 @@ class FrameRecorder {
       for (const u of uniforms) {
         if (!isSampler(u.type)) continue;
         const cube = u.type.includes('Cube');
-        if (!cube && !/^[iu]?sampler2D(Shadow)?$/.test(u.type)) throw new Error(`gpu capture: ${u.name} is a ${u.type}; the export handles 2D and cube textures only`);
+        const array = /^[iu]?sampler2DArray$/.test(u.type);
+        if (!cube && !array && !/^[iu]?sampler2D(Shadow)?$/.test(u.type)) throw new Error(`gpu capture: ${u.name} is a ${u.type}; the export handles 2D, 2D-array and cube textures only`);
+        const binding = cube ? gl.TEXTURE_BINDING_CUBE_MAP : array ? gl.TEXTURE_BINDING_2D_ARRAY : gl.TEXTURE_BINDING_2D;
         for (const unit of u.value) {
           gl.activeTexture(gl.TEXTURE0 + unit);
-          out.push({ unit, texture: this.textureId(gl.getParameter(cube ? gl.TEXTURE_BINDING_CUBE_MAP : gl.TEXTURE_BINDING_2D) as WebGLTexture | null, `${u.name} (${u.type})`) });
+          out.push({ unit, texture: this.textureId(gl.getParameter(binding) as WebGLTexture | null, `${u.name} (${u.type})`) });
         }
       }
     } finally {
@@ -304,12 +306,13 @@ class FrameRecorder {
       if (!ref) continue;
       const t = ref.texture;
       const cube = (t as THREE.CubeTexture).isCubeTexture === true;
-      const image = (cube ? (t.image as Array<{ width: number; height: number }>)[0] : t.image) as { width: number; height: number; data?: ArrayBufferView };
+      const array = (t as THREE.DataArrayTexture).isDataArrayTexture === true;
+      const image = (cube ? (t.image as Array<{ width: number; height: number }>)[0] : t.image) as { width: number; height: number; depth?: number; data?: ArrayBufferView };
       const levels = Math.max(1, t.mipmaps?.length ?? 0);
       const common = {
         id,
         name: t.name || 'texture',
-        target: cube ? ('cube' as const) : ('2d' as const),
+        target: cube ? ('cube' as const) : array ? ('2d_array' as const) : ('2d' as const),
         width: image.width,
         height: image.height,
         levels,
@@ -319,7 +322,10 @@ class FrameRecorder {
       };
       if ((t as THREE.DepthTexture).isDepthTexture) {
         out.push({ ...common, levels: 1, components: 1, dtype: 'f4', integer: false, role: 'shadow' });
-      } else if (!cube && image.data && ArrayBuffer.isView(image.data)) {
+      } else if (array && image.data && ArrayBuffer.isView(image.data)) {
+        // Level 0 of every layer as stored; the GPU built the rest (generateMipmap), as the harness does.
+        out.push({ ...common, levels: 1, layers: image.depth ?? 1, generateMipmaps: t.generateMipmaps, minFilter: t.generateMipmaps ? 'linear_mipmap_linear' : common.minFilter, ...texelLayout(t), role: 'data', data: toBase64(image.data) });
+      } else if (!cube && !array && image.data && ArrayBuffer.isView(image.data)) {
         out.push({ ...common, levels: 1, ...texelLayout(t), role: 'data', data: toBase64(image.data) });
       } else {
         out.push({ ...common, components: 4, dtype: 'f2', integer: false, role: 'data', data: this.readRendered(ref, cube, image.width, image.height, levels) });

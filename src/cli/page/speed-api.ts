@@ -8,7 +8,7 @@
  * instead, the material's anti-aliasing modes (one sample per pixel; `prefilter` is the seed's
  * "none + prefilter"), and N x N supersampling of `none` through the page's accumulation (aa.ts).
  */
-export const SPEED_VARIANTS = ['basic', 'lambert', 'standard', 'physical', 'none', 'prefilter', 'lod+prefilter', 'lod', 'analytic', 'analytic1', 'ssaa2', 'ssaa4'] as const;
+export const SPEED_VARIANTS = ['basic', 'lambert', 'standard', 'physical', 'none', 'prefilter', 'lod+prefilter', 'lod', 'analytic', 'analytic1', 'baked', 'ssaa2', 'ssaa4'] as const;
 export type SpeedVariant = (typeof SPEED_VARIANTS)[number];
 
 /** What `window.weftSpeed.setup()` builds: one scene, every variant's material compiled and warmed. */
@@ -106,7 +106,11 @@ export interface ExportProgram {
 export interface ExportTexture {
   id: string;
   name: string;
-  target: '2d' | 'cube';
+  target: '2d' | '2d_array' | 'cube';
+  /** 2d_array: its layers (level 0 of each, in order). */
+  layers?: number;
+  /** The harness builds the mip chain itself (glGenerateMipmap), as three had the GPU do. */
+  generateMipmaps?: boolean;
   /** Level 0's size. */
   width: number;
   height: number;
