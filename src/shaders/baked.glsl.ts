@@ -1,7 +1,7 @@
 // GLSL twin of src/model/baked.ts: the baked mode's pixel, its entries shaded by the analytic
-// mode's takeEntry and shadeFilteredPixel (filtered.glsl.ts). The statistics are four RGBA16F
-// 2D-array textures (layer 0 the face, 1 the back), mipmapped by generateMipmap; channel c of
-// the model is component c % 4 of texture c / 4.
+// mode's takeEntry and shadeFilteredPixel (filtered.glsl.ts). The statistics are four RGBA32F
+// 2D-array textures (RGBA16F where float32 filtering is missing; layer 0 the face, 1 the back),
+// mipmapped by generateMipmap; channel c of the model is component c % 4 of texture c / 4.
 import { BAKED_BLEND_END, BAKED_BLEND_START, BAKED_MAX_TAPS, BAKED_SNAP } from '../model/baked.ts';
 
 const f = (x: number) => (Number.isInteger(x) ? x.toFixed(1) : String(x));
