@@ -126,7 +126,7 @@ describe('parseRenderArgs', () => {
   });
 
   it('rejects an unknown --aa mode or --debug view', () => {
-    expect(parse('--aa', 'taa')).toEqual({ error: 'weft render: unknown aa mode "taa"; choose one of none, lod, prefilter, lod+prefilter, analytic' });
+    expect(parse('--aa', 'taa')).toEqual({ error: 'weft render: unknown aa mode "taa"; choose one of none, lod, prefilter, lod+prefilter, analytic, baked' });
     expect(parse('--debug', 'uv')).toEqual({ error: 'weft render: unknown debug view "uv"; choose one of none, lod' });
     expect((parse('--aa', 'lod+prefilter', '--debug', 'lod') as RenderRequest).aa).toBe('lod+prefilter');
   });
