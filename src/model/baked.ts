@@ -22,13 +22,14 @@ import {
   meanOcclusion,
   noisePrefixTable,
   shadeFilteredPixel,
+  smoothstep,
   widenExponent,
   type FilteredPixel,
   type FilteredYarn,
   type Footprint,
 } from './filtered.ts';
 import type { FabricParams } from './params.ts';
-import { patternSize, weaveLookup, buildWeaveTable } from './weave.ts';
+import { patternSize, weaveLookup } from './weave.ts';
 import { crimpSlope, perturbedNormal } from './yarn.ts';
 import type { Vec3 } from './vec3.ts';
 
@@ -97,8 +98,8 @@ export function sameBakedInputs(a: FabricParams, b: FabricParams): boolean {
   return BAKED_INPUTS.every((k) => a[k] === b[k]);
 }
 
-/** Level 0: the face (layer 0) and the back (layer 1) of one repeat. */
-export function bakeFabricStatistics(params: FabricParams): BakedStatistics {
+/** Level 0: the face (layer 0) and the back (layer 1) of one repeat (what the textures upload). */
+export function bakeLevel0(params: FabricParams): BakedLevel {
   const { width: W, height: H } = patternSize(params.pattern);
   const [tw, th] = bakedSize(W, H);
   const data = new Float64Array(tw * th * 2 * BAKED_CHANNELS);
@@ -107,7 +108,7 @@ export function bakeFabricStatistics(params: FabricParams): BakedStatistics {
   const layers = [params, fabricBack(params)];
   for (let layer = 0; layer < 2; layer++) {
     const p = layers[layer];
-    const table = buildWeaveTable(p.pattern);
+    const { table } = prepareFabric(p);
     for (let j = 0; j < th; j++) {
       for (let i = 0; i < tw; i++) {
         const o = ((layer * th + j) * tw + i) * BAKED_CHANNELS;
@@ -136,7 +137,13 @@ export function bakeFabricStatistics(params: FabricParams): BakedStatistics {
       }
     }
   }
-  return { cells: [W, H], levels: bakedMipChain({ width: tw, height: th, data }) };
+  return { width: tw, height: th, data };
+}
+
+/** Level 0 and its mip chain (the reference of what the GPU filters). */
+export function bakeFabricStatistics(params: FabricParams): BakedStatistics {
+  const { width, height } = patternSize(params.pattern);
+  return { cells: [width, height], levels: bakedMipChain(bakeLevel0(params)) };
 }
 
 /** The mip chain by 2 x 2 box filtering (a side already 1 stays 1), down to 1 x 1. */
@@ -228,11 +235,6 @@ export function sampleBaked(baked: BakedStatistics, layer: number, st: readonly 
   return out;
 }
 
-function smoothstep(a: number, b: number, x: number): number {
-  const t = Math.min(Math.max((x - a) / (b - a), 0), 1);
-  return t * t * (3 - 2 * t);
-}
-
 /** The weight of the baked statistics for a footprint of `box` cells (footprintBox). */
 export function bakedBlend(baked: BakedStatistics, box: readonly [number, number]): number {
   const l0 = baked.levels[0];
@@ -277,14 +279,15 @@ export function bakedYarn(
   const mX = warpUp ? mx : my;
   const sA = (warpUp ? stats[t + 4] : stats[t + 3]) / a;
   const varAcross = warpUp ? vx : vy;
-  // The ramps' share and moments; the flat part's by difference (clamped: filtering and float32
-  // rounding can leave a ramp share a hair above the whole).
+  // The ramps' share and moments; the flat part's by difference (the share snapped: filtering
+  // and float32 rounding can leave it a hair from 0 or 1).
   const rampShare = snapShare(stats[q] / a);
+  const rS = stats[q + 2] / Math.max(stats[q], 1e-30); // E[n_along^2] on the ramps
   const rA = rampShare > 0 ? stats[q + 1] / stats[q] : 0;
-  const rVar = rampShare > 0 ? Math.max(stats[q + 2] / stats[q] - rA * rA, 0) : 0;
+  const rVar = rampShare > 0 ? Math.max(rS - rA * rA, 0) : 0;
   const flat = 1 - rampShare;
   const fA = flat > 0 ? (mA - rampShare * rA) / flat : mA;
-  const fVar = flat > 0 ? Math.max((sA - (rampShare * (stats[q + 2] / Math.max(stats[q], 1e-30)))) / flat - fA * fA, 0) : 0;
+  const fVar = flat > 0 ? Math.max((sA - rampShare * rS) / flat - fA * fA, 0) : 0;
   const slope: [number, number] = warpUp ? [mX, fA] : [fA, mX];
   const N = perturbedNormal(slope[0], slope[1]);
   const rampSlope = rampShare > 0 ? snapSlope(rA - fA) : 0;

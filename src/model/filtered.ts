@@ -369,7 +369,7 @@ export function widenExponent(e: number, variance: number): number {
   return 1 / (1 / e + variance);
 }
 
-function smoothstep(a: number, b: number, x: number): number {
+export function smoothstep(a: number, b: number, x: number): number {
   const t = Math.min(Math.max((x - a) / (b - a), 0), 1);
   return t * t * (3 - 2 * t);
 }

@@ -33,13 +33,13 @@ FilteredYarn bakedYarn(FabricParams p, bool warpUp, float a0, vec2 m1, vec2 m2, 
   float varAcross = warpUp ? v.x : v.y;
   float rampShare = snapShare(ramp.x / a);
   bool hasRamp = rampShare > 0.0;
-  float rs2 = ramp.z / max(ramp.x, 1e-30);
+  float rS = ramp.z / max(ramp.x, 1e-30);
   float rA = hasRamp ? ramp.y / ramp.x : 0.0;
-  float rVar = hasRamp ? max(rs2 - rA * rA, 0.0) : 0.0;
+  float rVar = hasRamp ? max(rS - rA * rA, 0.0) : 0.0;
   float flat_ = 1.0 - rampShare;
   bool hasFlat = flat_ > 0.0;
   float fA = hasFlat ? (mA - rampShare * rA) / flat_ : mA;
-  float fVar = hasFlat ? max((sA - rampShare * rs2) / flat_ - fA * fA, 0.0) : 0.0;
+  float fVar = hasFlat ? max((sA - rampShare * rS) / flat_ - fA * fA, 0.0) : 0.0;
   o.weight = a0 > 1e-8 ? weight * a0 / total : 0.0;
   o.warpUp = warpUp;
   o.slope = warpUp ? vec2(mX, fA) : vec2(fA, mX);

@@ -1,7 +1,7 @@
 // Fabric parameters -> GPU state: the FabricParams uniform struct and the weave-table texture.
 // Both are derived from the model (prepareFabric, buildWeaveTable), never retyped.
 import * as THREE from 'three';
-import { BAKED_CHANNELS, bakedStatisticsOf, buildWeaveTable, fabricBack, fabricStatistics, hexToLinear, noisePrefixTable, packWeaveSat, patternSize, type FabricParams, type WeaveTable } from '../model/index.ts';
+import { BAKED_CHANNELS, bakeLevel0, buildWeaveTable, fabricBack, fabricStatistics, hexToLinear, noisePrefixTable, packWeaveSat, patternSize, type FabricParams, type WeaveTable } from '../model/index.ts';
 
 export interface FabricUniformStruct {
   threadsPerUnit: THREE.Vector2;
@@ -165,7 +165,8 @@ export const BAKED_TEXTURES = BAKED_CHANNELS / 4;
  * near 1e-4 (the material picks it where the extension is missing).
  */
 export function createBakedTextures(p: FabricParams, half = false): THREE.DataArrayTexture[] {
-  const level0 = bakedStatisticsOf(p).levels[0];
+  // Level 0 alone, not kept: the GPU builds the chain, and the material keeps the textures.
+  const level0 = bakeLevel0(p);
   const texels = level0.width * level0.height * 2;
   const out: THREE.DataArrayTexture[] = [];
   for (let k = 0; k < BAKED_TEXTURES; k++) {

@@ -48,10 +48,11 @@ export function runProbe(renderer: THREE.WebGLRenderer, params: FabricParams, ca
   const sat = createWeaveSatTexture(params);
   const noiseSums = createNoisePrefixTexture();
   const crimpEnds = createCrimpEndsTexture(params);
-  const baked = createBakedTextures(params);
+  // The baked mode's textures only for a body that reads them (a bake is tens of milliseconds).
+  const baked = /fabricBaked/.test(body) ? createBakedTextures(params) : [];
   const material = new THREE.RawShaderMaterial({
     glslVersion: THREE.GLSL3,
-    uniforms: { fabric: { value: fabric }, fabricWeave: { value: weave }, fabricWeaveSat: { value: sat }, fabricNoiseSums: { value: noiseSums }, fabricCrimpEnds: { value: crimpEnds }, fabricBaked0: { value: baked[0] }, fabricBaked1: { value: baked[1] }, fabricBaked2: { value: baked[2] }, fabricBaked3: { value: baked[3] }, probeInput: { value: inputTex }, probeRows: { value: rows } },
+    uniforms: { fabric: { value: fabric }, fabricWeave: { value: weave }, fabricWeaveSat: { value: sat }, fabricNoiseSums: { value: noiseSums }, fabricCrimpEnds: { value: crimpEnds }, fabricBaked0: { value: baked[0] ?? null }, fabricBaked1: { value: baked[1] ?? null }, fabricBaked2: { value: baked[2] ?? null }, fabricBaked3: { value: baked[3] ?? null }, probeInput: { value: inputTex }, probeRows: { value: rows } },
     vertexShader: /* glsl */ `
       in vec3 position;
       void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }`,

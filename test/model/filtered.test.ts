@@ -65,9 +65,10 @@ describe("Weft's analytic prefilter (evaluateFabricFiltered)", () => {
    *    the quadrature clipped to the horizon; the specular is the lobe convolved with the uniform
    *    spread (erf), evaluated at the normal its light comes from; the crimp is a mixture of flat
    *    float and ramps.
-   *  - footprints under a cell (the yarn level, 2 x 2 cells exactly): TOLERANCE_YARNS. Measured
-   *    worst 16.1 % (denim at 0.3 cells, near the mirror direction, where the box covers part of a
-   *    narrow highlight and the rest of the yarn's spread is summarised by its variance).
+   *  - footprints under a cell (the yarn level, up to 3 x 3 cells exactly): TOLERANCE_YARNS.
+   *    Measured worst 17.9 % (satin at 0.7 cells; denim 16.1 % at 0.3 cells, near the mirror
+   *    direction, where the box covers part of a narrow highlight and the rest of the yarn's
+   *    spread is summarised by its variance).
    */
   const TOLERANCE_CELLS = 0.08;
   const TOLERANCE_YARNS = 0.2;
