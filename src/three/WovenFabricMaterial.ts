@@ -87,7 +87,22 @@ float fabricAlpha;  // the seed's LOD alpha (mode 1)
 #if WEFT_AA_MODE == 4
 #endif
 
+#ifdef WEFT_SHADE_JITTER
+// Per-pixel shading jitter (setShadingJitter): stratum width in pixels, pass index, and where in
+// its stratum the pass's sample is (0..1 each way, window axes: x right, y up).
+uniform vec4 fabricShadeJitter;
+// pcg3d (Jarzynski and Olano 2020, "Hash Functions for GPU Rendering").
+uvec3 fabricPcg3d(uvec3 v) {
+  v = v * 1664525u + 1013904223u;
+  v.x += v.y * v.z; v.y += v.z * v.x; v.z += v.x * v.y;
+  v ^= v >> 16u;
+  v.x += v.y * v.z; v.y += v.z * v.x; v.z += v.x * v.y;
+  return v;
+}
+#endif
+
 // Per-fragment fabric state, set in main() and read by RE_Direct_WovenFabric.
+vec2 fabricUv;      // where the weave is shaded: vUv, or vUv moved by the shading jitter
 vec3 fabricTu;      // cloth x (along u, the weft direction), view space
 vec3 fabricTv;      // cloth y (along v, the warp direction), view space
 vec3 fabricNg;      // cloth z (the unperturbed normal), view space
@@ -123,7 +138,7 @@ void RE_Direct_WovenFabric(const in IncidentLight directLight, const in vec3 geo
   vec3 radiance = yarnBrdfLod(fabricPx, fabricSample.warpUp, fabricN, kd, ks, wi, wo, fabricAlpha) * max(dot(Nb, wi), 0.0);
 #elif WEFT_AA_MODE == 2 || WEFT_AA_MODE == 3
   uvec2 px = uvec2(gl_FragCoord.xy);
-  vec3 radiance = evaluateFabricPrefilter(fabricPx, fabricWeave, vUv, wi, wo, fabricDuvDx, fabricDuvDy,
+  vec3 radiance = evaluateFabricPrefilter(fabricPx, fabricWeave, fabricUv, wi, wo, fabricDuvDx, fabricDuvDy,
                                           length(vViewPosition), px.x + 65536u * px.y, WEFT_AA_MODE == 3);
 #elif WEFT_AA_MODE == 4 || WEFT_AA_MODE == 5
   vec3 radiance = shadeFilteredPixel(fabricPx.fresnelF0, wi, wo);
@@ -141,6 +156,18 @@ fabricDuvDx = dFdx(vUv);
 fabricPx = washFabric(fabric, texture(fabricWash, vUv * fabricWashTransform.xy + fabricWashTransform.zw).r);
 #endif
 fabricDuvDy = dFdy(vUv);
+fabricUv = vUv;
+#ifdef WEFT_SHADE_JITTER
+{
+  // The pass's sample moved to a point of its stratum of its own for every pixel and pass: the
+  // stratum's offset rotated by a hashed one, wrapped in the stratum (Cranley-Patterson), so the
+  // samples stay one per stratum.
+  uvec3 h = fabricPcg3d(uvec3(uvec2(gl_FragCoord.xy), uint(fabricShadeJitter.y)));
+  vec2 r = fabricShadeJitter.zw;
+  vec2 d = (fract(r + vec2(h.xy >> 8u) * (1.0 / 16777216.0)) - r) * fabricShadeJitter.x;
+  fabricUv = vUv + fabricDuvDx * d.x + fabricDuvDy * d.y;
+}
+#endif
 {
   // The back of the cloth shows the back's weave (fabricBack). three flips the winding for
   // BackSide, so there every drawn face is a back face.
@@ -169,7 +196,7 @@ fabricDuvDy = dFdy(vUv);
   vec3 ks;
 #if WEFT_AA_MODE < 4
   // The centre sample (the analytic mode has its filtered yarns instead).
-  fabricSample = weaveLookup(fabricWeave, fabricPx.threadsPerUnit, vUv);
+  fabricSample = weaveLookup(fabricWeave, fabricPx.threadsPerUnit, fabricUv);
   fabricN = yarnNormal(fabricPx, fabricSample);
   yarnColors(fabricPx, fabricSample, kd, ks);
   vec3 iblN = fabricN;
@@ -184,10 +211,10 @@ fabricDuvDy = dFdy(vUv);
   iblOcclusion = iblN.z;
 #elif WEFT_AA_MODE == 4
   // The entries' weighted means (the weights sum to 1).
-  filteredPixel(fabricPx, fabricWeave, fabricWeaveSat, fabricNoiseSums, fabricCrimpEnds, vUv, fabricDuvDx, fabricDuvDy);
+  filteredPixel(fabricPx, fabricWeave, fabricWeaveSat, fabricNoiseSums, fabricCrimpEnds, fabricUv, fabricDuvDx, fabricDuvDy);
   filteredMeans(iblN, kd, ks, iblOcclusion);
 #elif WEFT_AA_MODE == 5
-  bakedPixel(fabricPx, fabricWeave, fabricNoiseSums, fabricBaked0, fabricBaked1, fabricBaked2, fabricBaked3, vUv, fabricDuvDx, fabricDuvDy);
+  bakedPixel(fabricPx, fabricWeave, fabricNoiseSums, fabricBaked0, fabricBaked1, fabricBaked2, fabricBaked3, fabricUv, fabricDuvDx, fabricDuvDy);
   filteredMeans(iblN, kd, ks, iblOcclusion);
 #endif
 
@@ -278,6 +305,7 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
     fabricBaked1: { value: THREE.DataArrayTexture | null };
     fabricBaked2: { value: THREE.DataArrayTexture | null };
     fabricBaked3: { value: THREE.DataArrayTexture | null };
+    fabricShadeJitter: { value: THREE.Vector4 };
   };
 
   private _aaMode: AaMode = 'none';
@@ -308,6 +336,7 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
       fabricBaked1: { value: null },
       fabricBaked2: { value: null },
       fabricBaked3: { value: null },
+      fabricShadeJitter: { value: new THREE.Vector4(0, 0, 0, 0) },
     };
     // Standard-material properties that the fabric shading replaces are pinned so that three's
     // bookkeeping (transmission, metalness maps) stays out of the way.
@@ -333,6 +362,29 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
     }
     this._footprintSlices = n;
     this.syncSlicesDefine();
+  }
+
+  /**
+   * Per-pixel shading jitter, for supersampled references (the quality bench's). A pass of
+   * n x n supersampling puts its sample at `offset` (0..1 each way, x right, y up) inside one of
+   * the pixel's n x n strata, the same for every pixel (a camera offset moves them all alike).
+   * With `strata` n > 0 each pixel shades the weave instead at its own uniformly random point of
+   * that stratum, drawn from the pixel and `pass`: the passes then sample every pixel
+   * stratified and jittered with its own jitter. 0 (the default) shades at the sample. Turning
+   * it on or off changes a define; the rest are uniforms.
+   */
+  setShadingJitter(strata: number, pass = 0, offset: readonly [number, number] = [0.5, 0.5]): this {
+    if (!Number.isInteger(strata) || strata < 0) throw new RangeError(`WovenFabricMaterial.setShadingJitter: strata must be a non-negative integer, got ${JSON.stringify(strata)}`);
+    if (!Number.isInteger(pass) || pass < 0) throw new RangeError(`WovenFabricMaterial.setShadingJitter: pass must be a non-negative integer, got ${JSON.stringify(pass)}`);
+    if (!offset.every((x) => x >= 0 && x <= 1)) throw new RangeError(`WovenFabricMaterial.setShadingJitter: offset must be in [0, 1] each way, got ${JSON.stringify(offset)}`);
+    this.fabricUniforms.fabricShadeJitter.value.set(strata > 0 ? 1 / strata : 0, pass, offset[0], offset[1]);
+    const has = strata > 0;
+    if (has !== (this.defines!.WEFT_SHADE_JITTER !== undefined)) {
+      if (has) this.defines!.WEFT_SHADE_JITTER = '';
+      else delete this.defines!.WEFT_SHADE_JITTER;
+      this.needsUpdate = true;
+    }
+    return this;
   }
 
   /** The anti-aliasing mode; setting it changes a define (one program per mode). */
@@ -510,7 +562,7 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
   }
 
   override customProgramCacheKey(): string {
-    return `${SHADER_VERSION}:${this._aaMode}:${this._debugView}:${this.defines!.WEFT_SHEAR_SLICES}:${this.wash ? 'wash' : ''}`;
+    return `${SHADER_VERSION}:${this._aaMode}:${this._debugView}:${this.defines!.WEFT_SHEAR_SLICES}:${this.wash ? 'wash' : ''}:${this.defines!.WEFT_SHADE_JITTER !== undefined ? 'jitter' : ''}`;
   }
 
   override copy(source: WovenFabricMaterial): this {

@@ -3,11 +3,11 @@
 import { utimesSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { rmseOverMask, unpackMask, maskCount } from '../../src/cli/bench/metrics.ts';
+import { maskRows, rmseOverMask, unpackMask, maskCount } from '../../src/cli/bench/metrics.ts';
 import { startHarness, type Harness, type HarnessRenderResult } from '../../src/cli/harness.ts';
 import { decodePng, type RgbaImage } from '../../src/cli/image.ts';
 import type { FabricRenderParams } from '../../src/cli/page/api.ts';
-import { stratifiedOffsets } from '../../src/cli/page/aa.ts';
+import { inStratum, stratifiedOffsets } from '../../src/cli/page/aa.ts';
 import { mergeParams, presets, type FabricParams } from '../../src/model/index.ts';
 import { BACKGROUND_COLOR, cameraPoses } from '../../src/three/scenes/index.ts';
 
@@ -47,6 +47,25 @@ describe('stratifiedOffsets', () => {
     // Jittered, not a regular grid: the samples are not all at stratum centres.
     expect(stratifiedOffsets(4).some(([x]) => Math.abs(((x + 0.5) * 4) % 1 - 0.5) > 0.05)).toBe(true);
     expect(stratifiedOffsets(1)).toEqual([[0, 0]]);
+  });
+});
+
+describe('inStratum', () => {
+  it('says where each stratified offset lies in its stratum, in window axes (y up)', () => {
+    for (const n of [2, 4, 16]) {
+      for (const [ox, oy] of stratifiedOffsets(n)) {
+        const [rx, ry] = inStratum(ox, oy, n);
+        expect(rx).toBeGreaterThanOrEqual(0);
+        expect(rx).toBeLessThanOrEqual(1);
+        expect(ry).toBeGreaterThanOrEqual(0);
+        expect(ry).toBeLessThanOrEqual(1);
+        // The stratum's corner plus r / n gives the offset back (y negated: setViewOffset's y runs down).
+        expect((Math.floor((ox + 0.5) * n) + rx) / n - 0.5).toBeCloseTo(ox, 12);
+        expect((Math.floor((-oy + 0.5) * n) + ry) / n - 0.5).toBeCloseTo(-oy, 12);
+      }
+    }
+    expect(inStratum(0, 0, 1)).toEqual([0.5, 0.5]);
+    expect(inStratum(0.5, -0.5, 4)).toEqual([1, 1]);
   });
 });
 
@@ -97,6 +116,27 @@ describe('render page anti-aliasing paths', () => {
     expect(r.batch!.nanCounts.flat()).toEqual([0, 0, 0]);
     // The single-render path gives the batch's image.
     expect(difference(image(await render({ fabric: fine, ssaa: 4 })), four!).max).toBe(0);
+    expect(harness.errors).toEqual([]);
+  });
+
+  it('per-pixel jitter: unchanged where the weave is resolved, converges where the shared jitter aliases', async () => {
+    // The rasteriser snaps vertices to a sub-pixel grid (WebGL's SUBPIXEL_BITS: 4 on SwiftShader,
+    // 1/16 pixel), so camera offsets give every pixel the same few sample positions; the per-pixel
+    // jitter moves each pixel's shading point on its own, inside its stratum.
+    // Resolved: threads 10 px and more at the bottom of a coarse plane; the two agree to noise.
+    const coarse = mergeParams(presets.denim, { threadsPerUnitU: 20, threadsPerUnitV: 20 });
+    if (!coarse.ok) throw new Error(coarse.errors.join('; '));
+    const near = await render({ fabric: coarse.params, distance: 'near', variants: [{ ssaa: 8 }, { ssaa: 8, ssaaJitter: 'pixel' }] });
+    const [nf, np] = near.batch!.images.map(([png]) => decodePng(Buffer.from(png!, 'base64')));
+    const all = everyPixel(nf!);
+    // Measured 0.0061.
+    expect(rmseOverMask(nf!, np!, maskRows(all, W, (y) => y >= (2 * H) / 3))).toBeLessThan(0.01);
+    // A finely woven far plane: the per-pixel 16 x 16 is 0.011 from the per-pixel 32 x 32, the
+    // shared one 0.019 (measured).
+    const far = await render({ fabric: fine, variants: [{ ssaa: 16 }, { ssaa: 16, ssaaJitter: 'pixel' }, { ssaa: 32, ssaaJitter: 'pixel' }] });
+    const [f16, p16, p32] = far.batch!.images.map(([png]) => decodePng(Buffer.from(png!, 'base64')));
+    expect(rmseOverMask(p16!, p32!, all)).toBeLessThan(0.75 * rmseOverMask(f16!, p32!, all));
+    expect(near.batch!.nanCounts.flat().concat(far.batch!.nanCounts.flat())).toEqual([0, 0, 0, 0, 0]);
     expect(harness.errors).toEqual([]);
   });
 
@@ -174,7 +214,8 @@ describe('render page anti-aliasing paths', () => {
   });
 
   it('rejects bad anti-aliasing parameters by name', async () => {
-    await expect(render({ ssaa: 17 })).rejects.toThrow(/params\.ssaa must be an integer from 1 to 16/);
+    await expect(render({ ssaa: 33 })).rejects.toThrow(/params\.ssaa must be an integer from 1 to 32/);
+    await expect(render({ ssaa: 4, ssaaJitter: 'random' as never })).rejects.toThrow(/params\.ssaaJitter must be one of frame, pixel/);
     await expect(render({ ssaa: 0 })).rejects.toThrow(/params\.ssaa/);
     await expect(render({ post: 'taa' as never })).rejects.toThrow(/params\.post must be one of none, msaa, fxaa, smaa/);
     await expect(render({ camera: { position: [0, 1, 0], target: [0, 1, 0] } })).rejects.toThrow(/params\.camera: position and target coincide/);

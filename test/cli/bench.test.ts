@@ -123,11 +123,13 @@ describe('weft bench quality options', () => {
     if (isQualityArgsError(q)) return;
     expect(q).toMatchObject({ ...QUALITY_QUICK, out: 'bench/results' });
     const full = validateQualityOptions({});
-    expect(full).toMatchObject({ scenes: ['drape', 'sphere', 'plane'], presets: ['denim', 'redTwill', 'satin5', 'plain'], refSsaa: 16, dollyFrames: 60 });
+    expect(full).toMatchObject({ scenes: ['drape', 'sphere', 'plane'], presets: ['denim', 'redTwill', 'satin5', 'plain'], refSsaa: 16, refJitter: 'pixel', dollyFrames: 60 });
+    expect(validateQualityOptions({ refJitter: 'frame' })).toMatchObject({ refJitter: 'frame' });
+    expect(validateQualityOptions({ refJitter: 'grid' })).toEqual({ error: 'weft bench quality: --ref-jitter must be one of frame, pixel, got "grid"' });
     expect(validateQualityOptions({ presets: 'red-twill,denim' })).toMatchObject({ presets: ['redTwill', 'denim'] });
     expect(validateQualityOptions({ dollyScenes: 'none' })).toMatchObject({ dollyScenes: [] });
     expect(validateQualityOptions({ modes: 'none,taa' })).toEqual({ error: 'weft bench quality: unknown mode "taa"' });
-    expect(validateQualityOptions({ refSsaa: '32' })).toEqual({ error: 'weft bench quality: --ref-ssaa must be an integer from 1 to 16, got "32"' });
+    expect(validateQualityOptions({ refSsaa: '33' })).toEqual({ error: 'weft bench quality: --ref-ssaa must be an integer from 1 to 32, got "33"' });
   });
 
   it('is wired into weft: bad input exits 2 with one line', async () => {

@@ -145,6 +145,28 @@ describe('WovenFabricMaterial in Node', () => {
     m.dispose();
   });
 
+  it('turns the per-pixel shading jitter on and off by a define, the pass and stratum as uniforms, validated', () => {
+    const m = new WovenFabricMaterial({ fabric: presets.denim });
+    const key = m.customProgramCacheKey();
+    const version = m.version;
+    expect(m.defines!.WEFT_SHADE_JITTER).toBeUndefined();
+    m.setShadingJitter(16, 3, [0.25, 0.75]);
+    expect(m.defines!.WEFT_SHADE_JITTER).toBe('');
+    expect(m.version).toBe(version + 1);
+    expect(m.customProgramCacheKey()).not.toBe(key);
+    m.setShadingJitter(16, 4, [0.5, 0.5]);
+    expect(m.version).toBe(version + 1); // a new pass is a uniform
+    const u = (m as unknown as { fabricUniforms: { fabricShadeJitter: { value: { toArray(): number[] } } } }).fabricUniforms;
+    expect(u.fabricShadeJitter.value.toArray()).toEqual([1 / 16, 4, 0.5, 0.5]);
+    expect(() => m.setShadingJitter(-1)).toThrow(/setShadingJitter: strata must be a non-negative integer, got -1/);
+    expect(() => m.setShadingJitter(4, 1.5)).toThrow(/pass must be a non-negative integer, got 1.5/);
+    expect(() => m.setShadingJitter(4, 0, [1.5, 0])).toThrow(/offset must be in \[0, 1\] each way/);
+    m.setShadingJitter(0);
+    expect(m.defines!.WEFT_SHADE_JITTER).toBeUndefined();
+    expect(m.customProgramCacheKey()).toBe(key);
+    m.dispose();
+  });
+
   it('keeps one program for the modes that do not read footprintSlices', () => {
     const m = new WovenFabricMaterial({ fabric: presets.denim, aaMode: 'none', footprintSlices: 2 });
     expect(m.footprintSlices).toBe(2);

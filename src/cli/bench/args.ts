@@ -5,7 +5,7 @@
  */
 import type { Command } from 'commander';
 import { distances as DISTANCES, sceneNames as SCENES, type Distance, type SceneName } from '../../three/scenes/index.ts';
-import { MAX_PAGE_SSAA } from '../page/api.ts';
+import { MAX_PAGE_SSAA, ssaaJitters, type SsaaJitter } from '../page/api.ts';
 import { canonicalPreset, QUALITY_FULL, QUALITY_MODES, QUALITY_QUICK, type QualityBenchOptions, type QualityMode } from './quality.ts';
 
 export const QUALITY_PREFIX = 'weft bench quality: ';
@@ -22,6 +22,7 @@ export interface RawQualityOptions {
   width?: string;
   height?: string;
   refSsaa?: string;
+  refJitter?: string;
   frames?: string;
   dollyScenes?: string;
   dollyWidth?: string;
@@ -41,6 +42,7 @@ export function defineQualityOptions(cmd: Command): Command {
     .option('--width <px>', 'still width (default 320; --quick 160)')
     .option('--height <px>', 'still height (default 180; --quick 90)')
     .option('--ref-ssaa <n>', `reference samples per axis, 1..${MAX_PAGE_SSAA} (default 16 = 256 samples; --quick 8)`)
+    .option('--ref-jitter <kind>', 'the references\' jitter: pixel (every pixel its own, default) or frame (one per render for all pixels)')
     .option('--frames <n>', 'dolly frames (default 60; --quick 12)')
     .option('--dolly-scenes <list>', 'scenes with a dolly for flicker, or "none" (default plane,drape)')
     .option('--dolly-width <px>', 'dolly frame width (default 160)')
@@ -103,6 +105,8 @@ export function validateQualityOptions(raw: RawQualityOptions): QualityBenchOpti
   if (typeof height !== 'number') return height;
   const refSsaa = int('ref-ssaa', raw.refSsaa, base.refSsaa, 1, MAX_PAGE_SSAA);
   if (typeof refSsaa !== 'number') return refSsaa;
+  const refJitter = raw.refJitter ?? base.refJitter;
+  if (!(ssaaJitters as readonly string[]).includes(refJitter)) return { error: `${QUALITY_PREFIX}--ref-jitter must be one of ${ssaaJitters.join(', ')}, got ${JSON.stringify(refJitter)}` };
   const dollyFrames = int('frames', raw.frames, base.dollyFrames, 2, 600);
   if (typeof dollyFrames !== 'number') return dollyFrames;
   const dollyWidth = int('dolly-width', raw.dollyWidth, base.dollyWidth, 16, 4096);
@@ -121,6 +125,7 @@ export function validateQualityOptions(raw: RawQualityOptions): QualityBenchOpti
     width,
     height,
     refSsaa,
+    refJitter: refJitter as SsaaJitter,
     dollyScenes,
     dollyFrames,
     dollyWidth,

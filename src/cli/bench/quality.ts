@@ -7,8 +7,9 @@
  * - modes: the material's (`none`, `lod`, `prefilter`, `lod+prefilter`, `analytic`, one sample
  *   per pixel), `ssaa2` and `ssaa4` (N x N supersampling of `none`), and three's post passes
  *   `msaa`, `fxaa`, `smaa` on `none` (src/cli/page/aa.ts);
- * - the reference: `none` with 16 x 16 stratified jittered samples per pixel, averaged in linear
- *   light (a box filter), then the same output transform (Khronos Neutral tone mapping, sRGB);
+ * - the reference: `none` with 16 x 16 stratified jittered samples per pixel, each pixel its own
+ *   jitter (ssaaJitter 'pixel': the rasteriser's sub-pixel grid would otherwise give every pixel
+ *   the same sample positions), averaged in linear light (a box filter), then the same output transform (Khronos Neutral tone mapping, sRGB);
  * - RMSE (sRGB values in [0, 1]) and SSIM (ssim.js) over the fabric's pixels (for the plane: the
  *   rows whose own scale is the distance's), per scene, preset, distance and mode;
  * - flicker: a dolly from the near to the far distance; each mode's mean frame-to-frame change
@@ -28,7 +29,7 @@ import { distances as ALL_DISTANCES, sceneNames as ALL_SCENES, type Distance, ty
 import { BROWSER_FLAGS, findChromium } from '../chromium.ts';
 import { REPO_ROOT, startHarness, type Harness } from '../harness.ts';
 import { decodePng, encodePng, type RgbaImage } from '../image.ts';
-import { MAX_PAGE_SSAA, type CameraPoseJson, type FabricBatchResult, type FabricRenderParams, type FabricVariant } from '../page/api.ts';
+import { MAX_PAGE_SSAA, type CameraPoseJson, type FabricBatchResult, type FabricRenderParams, type FabricVariant, type SsaaJitter } from '../page/api.ts';
 import { calibrateView, dollyPoses, planeRowBands, type CalibratedView, type PixelScale } from './calibrate.ts';
 import { composeGrid } from './grid.ts';
 import { flicker, maskCount, maskRows, rmseOverMask, ssimOverMask, unpackMask, type PixelMask } from './metrics.ts';
@@ -78,6 +79,12 @@ export interface QualityBenchOptions {
   height: number;
   /** Samples per axis of the still reference (16: MEASURE's 256). */
   refSsaa: number;
+  /**
+   * The references' jitter (FabricRenderParams.ssaaJitter): 'pixel' (default), every pixel its
+   * own stratified jitter, as MEASURE asks; 'frame', one jitter per render for all pixels (before
+   * this option: a shared sub-pixel grid, which still aliases where a pixel holds many threads).
+   */
+  refJitter: SsaaJitter;
   /** Scenes that get a dolly (flicker); empty for none. */
   dollyScenes: SceneName[];
   dollyFrames: number;
@@ -99,6 +106,7 @@ export const QUALITY_FULL: Readonly<Omit<QualityBenchOptions, 'out'>> = Object.f
   width: 320,
   height: 180,
   refSsaa: 16,
+  refJitter: 'pixel',
   dollyScenes: ['plane', 'drape'],
   dollyFrames: 60,
   dollyWidth: 160,
@@ -117,6 +125,7 @@ export const QUALITY_QUICK: Readonly<Omit<QualityBenchOptions, 'out'>> = Object.
   width: 160,
   height: 90,
   refSsaa: 8,
+  refJitter: 'pixel',
   dollyScenes: ['plane', 'drape'],
   dollyFrames: 12,
   dollyWidth: 160,
@@ -187,7 +196,7 @@ export interface QualityReport {
   machine: { cpus: number; cpu: string; platform: string; node: string };
   options: Omit<QualityBenchOptions, 'out'>;
   tone_mapping: string;
-  reference: { mode: 'none'; ssaa: number; samples_per_pixel: number; filter: 'box'; averaged_in: 'linear light, before the output transform'; jitter: 'stratified, one uniform sample per stratum, fixed seed' };
+  reference: { mode: 'none'; ssaa: number; samples_per_pixel: number; filter: 'box'; averaged_in: 'linear light, before the output transform'; jitter: string };
   flicker_reference: { mode: 'none'; ssaa: number; samples_per_pixel: number; frames: number; width: number; height: number; scenes: SceneName[]; path: string };
   distances: string;
   views: QualityView[];
@@ -316,10 +325,16 @@ async function renderBatch(
   };
 }
 
+/** The JSON's words for the references' jitter. */
+const REFERENCE_JITTER: Record<SsaaJitter, string> = {
+  pixel: 'stratified, one uniform sample per stratum, every pixel its own (hashed from pixel and pass), strata centres rasterised',
+  frame: 'stratified, one uniform sample per stratum, fixed seed, the same for every pixel',
+};
+
 /** Reference first, then the modes grouped by material mode (each switch recompiles). */
-function orderedVariants(modes: readonly QualityMode[], refSsaa: number): Array<{ key: QualityMode | 'reference'; variant: FabricVariant }> {
+function orderedVariants(modes: readonly QualityMode[], refSsaa: number, refJitter: SsaaJitter): Array<{ key: QualityMode | 'reference'; variant: FabricVariant }> {
   const list: Array<{ key: QualityMode | 'reference'; variant: FabricVariant }> = [
-    { key: 'reference', variant: { aaMode: 'none', ssaa: refSsaa, post: 'none' } },
+    { key: 'reference', variant: { aaMode: 'none', ssaa: refSsaa, ssaaJitter: refJitter, post: 'none' } },
   ];
   const order = ['none', 'lod', 'prefilter', 'lod+prefilter', 'analytic', 'baked'];
   const sorted = [...modes].sort((a, b) => order.indexOf(modeVariant(a).aaMode) - order.indexOf(modeVariant(b).aaMode));
@@ -394,7 +409,7 @@ export async function runQualityBench(options: QualityBenchOptions, io: BenchIo)
     for (const scene of o.scenes) {
       for (const preset of o.presets) {
         const fabric = presetParams(preset);
-        const variants = orderedVariants(o.modes, o.refSsaa);
+        const variants = orderedVariants(o.modes, o.refSsaa, o.refJitter);
 
         // Stills: every distance, every mode, one page call.
         const calibrated: CalibratedView[] = o.distances.map((d) => calibrateView(scene, fabric, d, o.height));
@@ -468,7 +483,7 @@ export async function runQualityBench(options: QualityBenchOptions, io: BenchIo)
         // The dolly: flicker of every mode and of the reference sequence.
         if (o.dollyScenes.includes(scene)) {
           const poses = dollyPoses(scene, fabric, o.dollyFrames, o.dollyHeight);
-          const dv = orderedVariants(o.modes, o.dollyRefSsaa);
+          const dv = orderedVariants(o.modes, o.dollyRefSsaa, o.refJitter);
           progress(`${scene} ${preset}: dolly, ${poses.length} frames x ${dv.length} sequences at ${o.dollyWidth}x${o.dollyHeight}`);
           const td = Date.now();
           const dolly = await renderBatch(harness, watch, fabric, scene, poses, dv.map((v) => v.variant), o.dollyWidth, o.dollyHeight);
@@ -525,7 +540,7 @@ export async function runQualityBench(options: QualityBenchOptions, io: BenchIo)
         samples_per_pixel: o.refSsaa ** 2,
         filter: 'box',
         averaged_in: 'linear light, before the output transform',
-        jitter: 'stratified, one uniform sample per stratum, fixed seed',
+        jitter: REFERENCE_JITTER[o.refJitter],
       },
       flicker_reference: {
         mode: 'none',

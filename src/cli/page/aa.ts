@@ -8,7 +8,12 @@
  * The pipeline is one three EffectComposer:
  *
  *   AccumulatePass             N² sub-pixel-jittered renders of the scene, averaged in linear
- *                              light, premultiplied by coverage (background transparent)
+ *                              light, premultiplied by coverage (background transparent);
+ *                              with `ssaaJitter: 'pixel'` the fabric also moves each pixel's
+ *                              shading point inside the pass's stratum on its own
+ *                              (WovenFabricMaterial.setShadingJitter): camera offsets alone
+ *                              land on the rasteriser's sub-pixel grid (WebGL SUBPIXEL_BITS,
+ *                              4 on SwiftShader: 1/16 pixel), the same positions in every pixel
  *   GTAOPass                   optional (`ssao`): ambient occlusion of the unjittered view,
  *                              multiplied into the premultiplied linear average
  *   ShaderPass(Unpremultiply)  colour / coverage: the mean colour of the covered samples
@@ -47,6 +52,8 @@ import {
   type FabricVariant,
   type PostAaMode,
   type RenderResult,
+  ssaaJitters,
+  type SsaaJitter,
 } from './api.ts';
 import { countPrograms, hasFloatRenderTargets, MissingFloatRenderTargetError } from './render.ts';
 
@@ -63,6 +70,8 @@ export interface AaSettings {
   post: PostAaMode;
   /** Screen-space ambient occlusion after the average (createAoPass; default false). */
   ssao?: boolean;
+  /** One jitter per render ('frame', default) or every pixel its own ('pixel'; FabricRenderParams.ssaaJitter). */
+  jitter?: SsaaJitter;
 }
 
 /** mulberry32: a small, well-mixed 32-bit PRNG; returns floats in [0, 1). */
@@ -93,8 +102,21 @@ export function stratifiedOffsets(n: number, seed: number = JITTER_SEED): Array<
   return offsets;
 }
 
+/**
+ * Where a supersampling offset (pixels from the pixel centre, y down as setViewOffset has it)
+ * lies in its stratum of an n x n grid: 0..1 each way, window axes (x right, y up), as
+ * WovenFabricMaterial.setShadingJitter wants it.
+ */
+export function inStratum(ox: number, oy: number, n: number): [number, number] {
+  const f = (t: number) => {
+    const s = (t + 0.5) * n;
+    return Math.min(Math.max(s - Math.min(Math.floor(s), n - 1), 0), 1);
+  };
+  return [f(ox), f(-oy)];
+}
+
 /** Validate the anti-aliasing fields of FabricRenderParams / FabricVariant (throws an Error naming the field). */
-export function checkAaSettings(ssaa: unknown, post: unknown, where = 'params', ssao: unknown = false): AaSettings {
+export function checkAaSettings(ssaa: unknown, post: unknown, where = 'params', ssao: unknown = false, jitter: unknown = 'frame'): AaSettings {
   const n = ssaa ?? 1;
   if (typeof n !== 'number' || !Number.isInteger(n) || n < 1 || n > MAX_PAGE_SSAA) {
     throw new Error(`${where}.ssaa must be an integer from 1 to ${MAX_PAGE_SSAA}, got ${JSON.stringify(ssaa)}`);
@@ -104,7 +126,10 @@ export function checkAaSettings(ssaa: unknown, post: unknown, where = 'params', 
     throw new Error(`${where}.post must be one of ${postAaModes.join(', ')}, got ${JSON.stringify(post)}`);
   }
   if (typeof ssao !== 'boolean') throw new Error(`${where}.ssao must be true or false, got ${JSON.stringify(ssao)}`);
-  return { ssaa: n, post: p as PostAaMode, ssao };
+  if (!(ssaaJitters as readonly unknown[]).includes(jitter)) {
+    throw new Error(`${where}.ssaaJitter must be one of ${ssaaJitters.join(', ')}, got ${JSON.stringify(jitter)}`);
+  }
+  return { ssaa: n, post: p as PostAaMode, ssao, jitter: jitter as SsaaJitter };
 }
 
 function isVec3(v: unknown): v is [number, number, number] {
@@ -261,6 +286,7 @@ class AccumulatePass extends Pass {
   /** Count them after each render (a full read-back; the speed bench turns it off so it times only the drawing). */
   checkFinite = true;
   private readonly offsets: Array<[number, number]>;
+  private readonly strata: number;
   private readonly sampleTarget: THREE.WebGLRenderTarget;
   private readonly sums: [THREE.WebGLRenderTarget, THREE.WebGLRenderTarget];
   private readonly material: THREE.ShaderMaterial;
@@ -272,8 +298,10 @@ class AccumulatePass extends Pass {
     n: number,
     msaa: boolean,
     sampleType: THREE.TextureDataType,
+    private readonly jittered: WovenFabricMaterial | null = null,
   ) {
     super();
+    this.strata = n;
     this.offsets = stratifiedOffsets(n);
     const linear = { minFilter: THREE.NearestFilter, magFilter: THREE.NearestFilter, generateMipmaps: false, colorSpace: THREE.LinearSRGBColorSpace };
     this.sampleTarget = new THREE.WebGLRenderTarget(1, 1, { ...linear, type: sampleType, depthBuffer: true, samples: msaa ? MSAA_SAMPLES : 0 });
@@ -321,6 +349,7 @@ class AccumulatePass extends Pass {
       for (let k = 0; k <= last; k++) {
         const [ox, oy] = this.offsets[k]!;
         if (last > 0) camera.setViewOffset(width, height, ox, oy, width, height);
+        this.jittered?.setShadingJitter(this.strata, k, inStratum(ox, oy, this.strata));
         renderer.setRenderTarget(this.sampleTarget);
         renderer.render(scene, camera);
         // The light's shadow map does not depend on the view: render it once per call (the caller restores autoUpdate).
@@ -334,6 +363,7 @@ class AccumulatePass extends Pass {
       }
     } finally {
       if (last > 0) camera.clearViewOffset();
+      this.jittered?.setShadingJitter(0);
       scene.background = savedBackground;
       renderer.setClearColor(savedClear, savedClearAlpha);
     }
@@ -417,7 +447,8 @@ export class AaPipeline {
   private readonly over: ShaderPass;
   private readonly smaa: SMAAPass | null = null;
 
-  constructor(renderer: THREE.WebGLRenderer, scene: THREE.Scene, camera: THREE.PerspectiveCamera, width: number, height: number, settings: AaSettings) {
+  /** `fabric`: the material that `settings.jitter: 'pixel'` jitters (required then). */
+  constructor(renderer: THREE.WebGLRenderer, scene: THREE.Scene, camera: THREE.PerspectiveCamera, width: number, height: number, settings: AaSettings, fabric?: WovenFabricMaterial) {
     // Float everywhere when float textures can be filtered (FXAA and SMAA sample between texels).
     const type = renderer.extensions.has('OES_texture_float_linear') ? THREE.FloatType : THREE.HalfFloatType;
     const msaa = settings.post === 'msaa';
@@ -426,7 +457,9 @@ export class AaPipeline {
     target.texture.name = 'weft.aa.composer';
     this.composer = new EffectComposer(renderer, target);
     this.composer.setPixelRatio(1);
-    this.accumulate = new AccumulatePass(scene, camera, settings.ssaa, msaa, sampleType);
+    const pixelJitter = settings.jitter === 'pixel' && settings.ssaa > 1;
+    if (pixelJitter && !fabric) throw new Error('AaPipeline: per-pixel jitter needs the fabric material');
+    this.accumulate = new AccumulatePass(scene, camera, settings.ssaa, msaa, sampleType, pixelJitter ? fabric! : null);
     this.over = new ShaderPass(OverBackgroundShader);
     this.composer.addPass(this.accumulate);
     if (settings.ssao) this.composer.addPass(createAoPass(scene, camera, width, height));
@@ -597,7 +630,7 @@ function resolveVariants(params: FabricRenderParams): ResolvedVariant[] {
       aaMode: v.aaMode ?? params.aaMode ?? 'none',
       debugView: v.debugView ?? params.debugView ?? 'none',
       footprintSlices: checkFootprintSlices(v.footprintSlices ?? params.footprintSlices, where),
-      aa: checkAaSettings(v.ssaa ?? params.ssaa, v.post ?? params.post, where, v.ssao ?? params.ssao ?? false),
+      aa: checkAaSettings(v.ssaa ?? params.ssaa, v.post ?? params.post, where, v.ssao ?? params.ssao ?? false, v.ssaaJitter ?? params.ssaaJitter ?? 'frame'),
       fabric: v.fabric === undefined ? null : checkVariantFabric(v.fabric, where),
       cameras: v.cameras === undefined ? null : checkCameraPoses(v.cameras, `${where}.cameras`),
     };
@@ -639,10 +672,10 @@ export async function renderFabricAa(s: FabricAaScene, params: FabricRenderParam
       material.debugView = v.debugView;
       material.footprintSlices = v.footprintSlices;
       material.setFabric(v.fabric ?? sceneFabric);
-      const key = `${v.aa.ssaa}:${v.aa.post}:${v.aa.ssao === true}`;
+      const key = `${v.aa.ssaa}:${v.aa.post}:${v.aa.ssao === true}:${v.aa.jitter ?? 'frame'}`;
       let pipeline = pipelines.get(key);
       if (!pipeline) {
-        pipeline = new AaPipeline(renderer, scene, camera, width, height, v.aa);
+        pipeline = new AaPipeline(renderer, scene, camera, width, height, v.aa, material);
         pipelines.set(key, pipeline);
         await pipeline.ready();
       }

@@ -125,11 +125,19 @@ export interface FabricRenderParams {
    */
   side?: 'front' | 'back' | 'double';
   /**
-   * N x N stratified jittered supersampling (1 to 16; src/cli/page/aa.ts): N² sub-pixel-jittered
+   * N x N stratified jittered supersampling (1 to 32; src/cli/page/aa.ts): N² sub-pixel-jittered
    * renders averaged in linear light, then one output transform. Setting it (or `post`) selects
    * the anti-aliasing pipeline of aa.ts; 1 renders the pixel centres, like the direct render.
    */
   ssaa?: number;
+  /**
+   * Whose jitter the `ssaa` samples have (default 'frame'): 'frame', one jittered offset per
+   * render, the same for every pixel (a camera offset: what a renderer's supersampling does);
+   * 'pixel', every pixel its own jitter in every stratum (renders at the strata's centres, the
+   * fabric shaded at a random point of the stratum: WovenFabricMaterial.setShadingJitter). The
+   * quality bench's reference uses 'pixel' (shared/MEASURE.md: jittered samples per pixel).
+   */
+  ssaaJitter?: SsaaJitter;
   /** three's post-process anti-aliasing after the render (default 'none'). */
   post?: PostAaMode;
   /**
@@ -173,8 +181,12 @@ export interface GarmentFileJson {
 export const postAaModes = ['none', 'msaa', 'fxaa', 'smaa'] as const;
 export type PostAaMode = (typeof postAaModes)[number];
 
-/** Largest FabricRenderParams.ssaa: 16 x 16 = 256 samples, the reference of shared/MEASURE.md. */
-export const MAX_PAGE_SSAA = 16;
+/** FabricRenderParams.ssaaJitter. */
+export const ssaaJitters = ['frame', 'pixel'] as const;
+export type SsaaJitter = (typeof ssaaJitters)[number];
+
+/** Largest FabricRenderParams.ssaa: 32 x 32 = 1024 samples (the reference of shared/MEASURE.md is 16 x 16; 32 x 32 checks that reference where it is itself under-resolved). */
+export const MAX_PAGE_SSAA = 32;
 
 /** A camera pose: position and look-at target, metres, world space (up is +y). */
 export interface CameraPoseJson {
@@ -191,6 +203,7 @@ export interface FabricVariant {
   /** The material's footprintSlices (1, 2 or 4; default the material's, 4). */
   footprintSlices?: number;
   ssaa?: number;
+  ssaaJitter?: SsaaJitter;
   post?: PostAaMode;
   ssao?: boolean;
   /** A complete fabric parameter set for this variant (default FabricRenderParams.fabric): uniforms only, no new scene build. */
