@@ -327,7 +327,7 @@ async function renderBatch(
 
 /** The JSON's words for the references' jitter. */
 const REFERENCE_JITTER: Record<SsaaJitter, string> = {
-  pixel: 'stratified, one uniform sample per stratum, every pixel its own (hashed from pixel and pass), strata centres rasterised',
+  pixel: "stratified, one uniform sample per stratum, every pixel its own: each pass's camera offset moved in the shader to a point of its stratum hashed from pixel and pass",
   frame: 'stratified, one uniform sample per stratum, fixed seed, the same for every pixel',
 };
 

@@ -77,7 +77,7 @@ export function qualityMarkdown(r: QualityReport): string {
     '',
   );
   L.push(
-    `- Stills ${o.width} × ${o.height}; reference: \`none\` with ${r.reference.ssaa} × ${r.reference.ssaa} = ${r.reference.samples_per_pixel} stratified jittered samples per pixel, ` +
+    `- Stills ${o.width} × ${o.height}; reference: \`none\` with ${r.reference.ssaa} × ${r.reference.ssaa} = ${r.reference.samples_per_pixel} samples per pixel (${r.reference.jitter}), ` +
       `box filter, averaged in linear light, then the output transform (${r.tone_mapping} tone mapping, sRGB).`,
     `- RMSE of sRGB values in [0, 1] and SSIM (ssim.js, luma, 11 × 11 windows) over the fabric's pixels (coverage mask at the pixel centres). ` +
       `**Plane**: one calibrated view per distance, and only the image rows whose own pixels per thread fall in that distance's range count (a flat cloth to the horizon spans every distance in one image).`,
