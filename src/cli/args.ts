@@ -16,7 +16,7 @@ export { SCENES, DISTANCES, type SceneName, type Distance };
 /** What --scene takes: the test scenes and the garment scenes (the jeans). */
 export const RENDER_SCENES: readonly AnySceneName[] = Object.freeze([...SCENES, ...garmentScenes]);
 
-/** Largest supersampling factor per axis (the render is ssaa^2 times the pixels). */
+/** Largest supersampling factor per axis (ssaa^2 renders of the output size). */
 export const MAX_SSAA = 8;
 
 export const MIN_SIZE = 16;
@@ -49,7 +49,7 @@ export interface RenderRequest extends RenderInputs {
   params?: Record<string, unknown>;
   /** The preset with --params laid over it, validated. */
   fabric: FabricParams;
-  /** Supersampling per axis: the image is rendered ssaa times larger and box-filtered down. */
+  /** Supersampling per axis: ssaa x ssaa stratified jittered renders at the output size, averaged in linear light. */
   ssaa: number;
   /** The material's anti-aliasing mode. */
   aa: AaMode;
@@ -188,7 +188,9 @@ export function validateRenderOptions(raw: RawRenderOptions, opts: ParseRenderAr
     return { error: `${PREFIX}--ssaa must be an integer from 1 to ${MAX_SSAA}, got "${raw.ssaa}"` };
   }
   if (width * ssaa > MAX_SIZE || height * ssaa > MAX_SIZE) {
-    return { error: `${PREFIX}${width}x${height} with --ssaa ${ssaa} needs a ${width * ssaa}x${height * ssaa} render, over the ${MAX_SIZE} limit; lower --ssaa or the size` };
+    // The average is kept in float32 targets of the output size: the same memory bound as a
+    // render ssaa times larger in 8 bits.
+    return { error: `${PREFIX}${width}x${height} with --ssaa ${ssaa} is over the ${Math.floor(MAX_SIZE / ssaa)} px a side that supersampling allows at --ssaa ${ssaa} (${MAX_SIZE} / ${ssaa}); lower --ssaa or the size` };
   }
 
   const inputs = checkRenderInputs(raw, cwd);

@@ -21,7 +21,6 @@ import {
 import { findChromium, MissingChromiumError } from './chromium.ts';
 import { pageInputs } from './renderInputs.ts';
 import { startHarness } from './harness.ts';
-import { decodePng, downsampleSrgb, encodePng } from './image.ts';
 import { defineQualityOptions, isQualityArgsError, QUALITY_PREFIX, validateQualityOptions, type RawQualityOptions } from './bench/args.ts';
 import { runQualityBench, type QualityBenchOptions } from './bench/quality.ts';
 import { defineSpeedOptions, isSpeedArgsError, SPEED_PREFIX, validateSpeedOptions, type RawSpeedOptions } from './bench/speed-args.ts';
@@ -60,8 +59,9 @@ export class CliError extends Error {
 }
 
 /**
- * Render `request` and write the PNG. For now it draws the harness's demo
- * sphere; the fabric (preset, scene, distance, params) plugs in here.
+ * Render `request` and write the PNG. `--ssaa N` > 1 goes through the page's anti-aliasing
+ * pipeline: N x N stratified jittered renders at the output size, averaged in linear light before
+ * the tone mapping, as the quality bench's `ssaa N` modes are.
  *
  * @throws MissingChromiumError when there is no Chromium (before starting anything).
  */
@@ -74,14 +74,13 @@ export async function runRender(request: RenderRequest, io: CliIo = processIo): 
     for (const warning of request.warnings ?? []) io.stderr(`weft render: warning: ${warning}\n`);
     io.stderr(`rendering ${request.preset} on ${request.garment?.file ?? request.scene} (${request.distance}, ${request.aa}) at ${request.width}x${request.height}${n > 1 ? `, ${n}x${n} supersampled` : ''}…\n`);
     const result = await harness.render({
-      width: request.width * n,
-      height: request.height * n,
+      width: request.width,
+      height: request.height,
       scene: 'fabric',
       toneMapping: RENDER_TONE_MAPPING,
-      params: { fabric: request.fabric, scene: request.scene, distance: request.distance, aaMode: request.aa, debugView: request.debug, footprintSlices: request.slices, ...(request.side ? { side: request.side } : {}), ...pageInputs(request) },
+      params: { fabric: request.fabric, scene: request.scene, distance: request.distance, aaMode: request.aa, debugView: request.debug, footprintSlices: request.slices, ...(request.side ? { side: request.side } : {}), ...(n > 1 ? { ssaa: n } : {}), ...pageInputs(request) },
     });
-    const png = n > 1 ? encodePng(downsampleSrgb(decodePng(result.pngBuffer), n)) : result.pngBuffer;
-    await writeFile(request.outPath, png);
+    await writeFile(request.outPath, result.pngBuffer);
     io.stderr(`wrote ${request.out}\n`);
     if (result.nanCount > 0) {
       io.stderr(`weft render: warning: ${result.nanCount} pixels have NaN or infinite values\n`);

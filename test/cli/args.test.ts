@@ -147,7 +147,7 @@ describe('parseRenderArgs', () => {
   it('rejects a bad --ssaa and a supersampled size over the limit', () => {
     expect(parse('--ssaa', '0')).toEqual({ error: 'weft render: --ssaa must be an integer from 1 to 8, got "0"' });
     expect(parse('--width', '4096', '--ssaa', '3')).toEqual({
-      error: 'weft render: 4096x720 with --ssaa 3 needs a 12288x2160 render, over the 8192 limit; lower --ssaa or the size',
+      error: 'weft render: 4096x720 with --ssaa 3 is over the 2730 px a side that supersampling allows at --ssaa 3 (8192 / 3); lower --ssaa or the size',
     });
   });
 });

@@ -4,7 +4,10 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
+import { startHarness } from '../../src/cli/harness.ts';
 import { decodePng } from '../../src/cli/image.ts';
+import { RENDER_TONE_MAPPING } from '../../src/cli/main.ts';
+import { presets } from '../../src/model/index.ts';
 
 const ROOT = fileURLToPath(new URL('../../', import.meta.url));
 const BIN = join(ROOT, 'bin', 'weft.mjs');
@@ -64,5 +67,18 @@ describe('bin/weft.mjs', () => {
     const { readFileSync } = await import('node:fs');
     const img = decodePng(readFileSync(out));
     expect([img.width, img.height]).toEqual([64, 48]);
+    // --ssaa is the page's supersampling: jittered renders at the output size averaged in linear
+    // light before the tone mapping (not a larger render averaged in sRGB afterwards).
+    const harness = await startHarness();
+    try {
+      const page = await harness.render({
+        width: 64, height: 48, scene: 'fabric', toneMapping: RENDER_TONE_MAPPING,
+        params: { fabric: presets.denim, scene: 'drape', distance: 'far', aaMode: 'analytic', debugView: 'none', footprintSlices: 4, ssaa: 2 },
+      });
+      expect(page.samplesPerPixel).toBe(4);
+      expect(Buffer.compare(readFileSync(out), page.pngBuffer)).toBe(0);
+    } finally {
+      await harness.close();
+    }
   });
 });
