@@ -54,7 +54,8 @@ const state = {
 };
 /** The last garment file that loaded (the `garment` scene); kept until another one loads. */
 let garment: { name: string; geometry: THREE.BufferGeometry; uvBounds: UvBounds } | null = null;
-const material = new WovenFabricMaterial({ fabric: presets[state.preset], aaMode: 'analytic' });
+// The baked mode bakes in a worker: a yarn-geometry slider never waits for it.
+const material = new WovenFabricMaterial({ fabric: presets[state.preset], aaMode: 'analytic', asyncBake: true });
 let current: FabricScene | null = null;
 let controls: OrbitControls | null = null;
 
@@ -162,10 +163,12 @@ function note(text: string) {
 }
 
 /** Apply a change; a bad value is reported and the previous fabric kept. */
+const BAKING_NOTE = 'baking the weave statistics…';
+
 function setParam(change: Partial<FabricParams>): boolean {
   try {
     material.setFabric(change);
-    note('');
+    note(material.bakePending ? BAKING_NOTE : '');
     return true;
   } catch (e) {
     report(e);
@@ -173,6 +176,10 @@ function setParam(change: Partial<FabricParams>): boolean {
     return false;
   }
 }
+
+material.addEventListener('baked' as never, () => {
+  if (status.textContent === BAKING_NOTE) note('');
+});
 
 // The wash (seed section 5.2): off, procedural from a seed, or a PNG / JPEG wash map file, over the
 // uv range of the scene (the jeans' layout, a garment's uv range, or 0..1), scaled by a strength.

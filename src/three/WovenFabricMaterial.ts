@@ -16,8 +16,10 @@
 import * as THREE from 'three';
 import { assertParams, BAKED_MAX_LOBES, defaultParams, FOOTPRINT_SLICE_CHOICES, isFootprintSlices, mergeParams, sameBakedInputs, SHEAR_SLICES, type FabricParams, type FootprintSlices, type UvBounds } from '../model/index.ts';
 import { fabricGlsl } from '../shaders/index.ts';
+import type { BakeReply, BakeRequest } from './bakeWorker.ts';
 import {
   createFabricUniformStruct,
+  bakedTexturesOf,
   createBakedTextures,
   createCrimpEndsTexture,
   createNoisePrefixTexture,
@@ -281,6 +283,14 @@ export interface WovenFabricMaterialParameters extends THREE.MeshStandardMateria
    * merged per cell and strip).
    */
   footprintSlices?: FootprintSlices;
+  /**
+   * Bake the baked mode's statistics in a Web Worker when the pattern or yarn geometry changes
+   * (default false: on the calling thread, at once, as tests and the CLI want). The material
+   * keeps drawing with the previous bake meanwhile and swaps the new one in when it arrives
+   * (`bakePending`, `whenBaked()`, a 'baked' event). The first bake, and any bake where Worker is
+   * missing or fails, runs on the calling thread.
+   */
+  asyncBake?: boolean;
 }
 
 export type { FootprintSlices };
@@ -315,10 +325,17 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
   /** What the baked textures were made from, and whether as half floats. */
   private _baked: { params: FabricParams; half: boolean } | null = null;
   private _bakedHalf = false;
+  private _asyncBake: boolean;
+  private _bakeWorker: Worker | null = null;
+  /** The latest bake posted to the worker and not yet in (its id, inputs and precision). */
+  private _bakeJob: { id: number; params: FabricParams; half: boolean } | null = null;
+  private _bakeIds = 0;
+  private _bakeWaiters: Array<() => void> = [];
 
   constructor(parameters: WovenFabricMaterialParameters = {}) {
-    const { fabric, aaMode, debugView, footprintSlices, ...standard } = parameters;
+    const { fabric, aaMode, debugView, footprintSlices, asyncBake, ...standard } = parameters;
     super();
+    this._asyncBake = asyncBake === true;
     const params = assertParams({ ...defaultParams(), ...(fabric ?? {}) });
     this._fabric = params;
     const struct = createFabricUniformStruct();
@@ -407,13 +424,92 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
     if (this._aaMode !== 'baked') return;
     const u = this.fabricUniforms;
     const b = this._baked;
-    if (b && u.fabricBaked0.value && b.half === this._bakedHalf && sameBakedInputs(b.params, this._fabric)) return;
-    const textures = createBakedTextures(this._fabric, this._bakedHalf);
+    const job = this._bakeJob;
+    if (job && job.half === this._bakedHalf && sameBakedInputs(job.params, this._fabric)) return;
+    if (b && u.fabricBaked0.value && b.half === this._bakedHalf && sameBakedInputs(b.params, this._fabric)) {
+      this._bakeJob = null; // back to what is bound: a bake still under way is dropped when it arrives
+      this.settleBake();
+      return;
+    }
+    if (u.fabricBaked0.value && this.postBake()) return;
+    this.bindBaked(createBakedTextures(this._fabric, this._bakedHalf), { params: this._fabric, half: this._bakedHalf });
+  }
+
+  private bindBaked(textures: THREE.DataArrayTexture[], baked: { params: FabricParams; half: boolean }): void {
     this.bakedSlots().forEach((slot, k) => {
       slot.value?.dispose();
-      slot.value = textures[k];
+      slot.value = textures[k]!;
     });
-    this._baked = { params: this._fabric, half: this._bakedHalf };
+    this._baked = baked;
+  }
+
+  /** Post the current inputs to the bake worker; false where there is none to post to. */
+  private postBake(): boolean {
+    if (!this._asyncBake || typeof Worker === 'undefined') return false;
+    if (!this._bakeWorker) {
+      try {
+        this._bakeWorker = new Worker(new URL('./bakeWorker.ts', import.meta.url), { type: 'module' });
+      } catch (e) {
+        console.warn(`WovenFabricMaterial: no bake worker (${e instanceof Error ? e.message : String(e)}); baking on this thread`);
+        return false;
+      }
+      this._bakeWorker.onmessage = (e: MessageEvent<BakeReply>) => this.bakeArrived(e.data);
+      this._bakeWorker.onerror = (e) => {
+        e.preventDefault();
+        this.bakeFailed(e.message || 'the worker failed to load');
+      };
+    }
+    const job = { id: ++this._bakeIds, params: this._fabric, half: this._bakedHalf };
+    this._bakeJob = job;
+    this._bakeWorker.postMessage({ id: job.id, params: job.params } satisfies BakeRequest);
+    return true;
+  }
+
+  private bakeArrived(reply: BakeReply): void {
+    const job = this._bakeJob;
+    if (!job || reply.id !== job.id) return; // superseded
+    if ('error' in reply) {
+      this.bakeFailed(reply.error);
+      return;
+    }
+    this._bakeJob = null;
+    if (this._aaMode === 'baked' && this.fabricUniforms.fabricBaked0.value) {
+      this.bindBaked(bakedTexturesOf(reply.level, job.half), { params: job.params, half: job.half });
+    }
+    this.settleBake();
+    this.dispatchEvent({ type: 'baked' } as never);
+  }
+
+  /** The worker failed: say so once, stop using it and bake here. */
+  private bakeFailed(message: string): void {
+    console.warn(`WovenFabricMaterial: the bake worker failed (${message}); baking on this thread`);
+    this._bakeWorker?.terminate();
+    this._bakeWorker = null;
+    this._asyncBake = false;
+    this._bakeJob = null;
+    if (this._aaMode === 'baked' && this.fabricUniforms.fabricBaked0.value) {
+      this.bindBaked(createBakedTextures(this._fabric, this._bakedHalf), { params: this._fabric, half: this._bakedHalf });
+    }
+    this.settleBake();
+    this.dispatchEvent({ type: 'baked' } as never);
+  }
+
+  private settleBake(): void {
+    if (this._bakeJob) return;
+    const waiters = this._bakeWaiters;
+    this._bakeWaiters = [];
+    for (const w of waiters) w();
+  }
+
+  /** Whether a bake is under way in the worker (asyncBake); the textures bound are the previous bake's. */
+  get bakePending(): boolean {
+    return this._bakeJob !== null;
+  }
+
+  /** Resolves once no bake is under way (at once when none is). */
+  whenBaked(): Promise<void> {
+    if (!this._bakeJob) return Promise.resolve();
+    return new Promise((resolve) => this._bakeWaiters.push(resolve));
   }
 
   private bakedSlots(): { value: THREE.DataArrayTexture | null }[] {
@@ -587,6 +683,10 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
       slot.value = null;
     }
     this._baked = null;
+    this._bakeWorker?.terminate();
+    this._bakeWorker = null;
+    this._bakeJob = null;
+    this.settleBake();
     super.dispose();
   }
 }

@@ -1,7 +1,7 @@
 // Fabric parameters -> GPU state: the FabricParams uniform struct and the weave-table texture.
 // Both are derived from the model (prepareFabric, buildWeaveTable), never retyped.
 import * as THREE from 'three';
-import { BAKED_CHANNELS, bakeLevel0, buildWeaveTable, fabricBack, fabricStatistics, hexToLinear, noisePrefixTable, packWeaveSat, patternSize, type FabricParams, type WeaveTable } from '../model/index.ts';
+import { BAKED_CHANNELS, bakeLevel0, buildWeaveTable, fabricBack, fabricStatistics, hexToLinear, noisePrefixTable, packWeaveSat, patternSize, type BakedLevel, type FabricParams, type WeaveTable } from '../model/index.ts';
 
 export interface FabricUniformStruct {
   threadsPerUnit: THREE.Vector2;
@@ -166,7 +166,11 @@ export const BAKED_TEXTURES = BAKED_CHANNELS / 4;
  */
 export function createBakedTextures(p: FabricParams, half = false): THREE.DataArrayTexture[] {
   // Level 0 alone, not kept: the GPU builds the chain, and the material keeps the textures.
-  const level0 = bakeLevel0(p);
+  return bakedTexturesOf(bakeLevel0(p), half);
+}
+
+/** The four textures of a baked level 0 (bakeLevel0's, made here or in the bake worker). */
+export function bakedTexturesOf(level0: BakedLevel, half = false): THREE.DataArrayTexture[] {
   const texels = level0.width * level0.height * 2;
   const out: THREE.DataArrayTexture[] = [];
   for (let k = 0; k < BAKED_TEXTURES; k++) {

@@ -5,7 +5,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { startHarness, type Harness } from '../../src/cli/harness.ts';
 import { decodePng, imageStats } from '../../src/cli/image.ts';
-import { numberParamKeys, colorParamKeys } from '../../src/model/index.ts';
+import { assertParams, BAKED_CHANNELS, bakeLevel0, numberParamKeys, colorParamKeys } from '../../src/model/index.ts';
 import { encodeWashPng } from '../../src/cli/washFile.ts';
 import { jeansRegions } from '../../src/three/scenes/index.ts';
 
@@ -142,6 +142,43 @@ describe('studio', () => {
     expect(await studio()).toMatchObject({ scene: 'garment', garment: 'quad.obj' });
     await page.selectOption('#scene', 'drape');
     await expect.poll(studio).toMatchObject({ scene: 'drape', garment: 'quad.obj' });
+    expect(errors).toEqual([]);
+  }, 300000);
+
+  it('bakes the baked mode\'s statistics in a worker: a yarn-geometry change keeps the old bake until the new one arrives', async () => {
+    await page.selectOption('#aa', 'baked');
+    const r = await page.evaluate(async () => {
+      const m = (window as unknown as { weftStudio: { material: import('../../src/three/WovenFabricMaterial.ts').WovenFabricMaterial } }).weftStudio.material;
+      const sum = () => {
+        const t = m.bakedTextures[0];
+        if (!t) return null;
+        const d = t.image.data as Float32Array;
+        let s = 0;
+        for (let i = 0; i < d.length; i++) s += d[i]!;
+        return s;
+      };
+      const first = sum();
+      const firstPending = m.bakePending;
+      m.setFabric({ yarnCurvature: m.fabric.yarnCurvature * 0.5 });
+      const pending = m.bakePending;
+      const during = sum();
+      await m.whenBaked();
+      return { first, firstPending, pending, during, after: sum(), fabric: JSON.parse(JSON.stringify(m.fabric)) };
+    });
+    // The first bake is made at once; the change goes to the worker.
+    expect(r.first).not.toBeNull();
+    expect(r.firstPending).toBe(false);
+    expect(r.pending).toBe(true);
+    expect(r.during).toBe(r.first);
+    // What arrives is the model's bake of the new parameters (texture 0: channels 0 to 3).
+    const level = bakeLevel0(assertParams(r.fabric));
+    let expected = 0;
+    for (let i = 0; i < level.data.length / BAKED_CHANNELS; i++) {
+      for (let c = 0; c < 4; c++) expected += level.data[i * BAKED_CHANNELS + c]!;
+    }
+    expect(r.after).not.toBe(r.first);
+    expect(Math.abs(r.after! - expected) / expected).toBeLessThan(1e-5);
+    await page.selectOption('#aa', 'analytic');
     expect(errors).toEqual([]);
   }, 300000);
 });

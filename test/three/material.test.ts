@@ -145,6 +145,18 @@ describe('WovenFabricMaterial in Node', () => {
     m.dispose();
   });
 
+  it('bakes on the calling thread where there is no Worker, even with asyncBake', async () => {
+    expect(typeof Worker).toBe('undefined');
+    const m = new WovenFabricMaterial({ fabric: presets.denim, aaMode: 'baked', asyncBake: true });
+    const first = m.bakedTextures[0];
+    expect(first).not.toBeNull();
+    m.setFabric({ yarnCurvature: presets.denim.yarnCurvature * 0.5 });
+    expect(m.bakePending).toBe(false);
+    expect(m.bakedTextures[0]).not.toBe(first);
+    await m.whenBaked();
+    m.dispose();
+  });
+
   it('turns the per-pixel shading jitter on and off by a define, the pass and stratum as uniforms, validated', () => {
     const m = new WovenFabricMaterial({ fabric: presets.denim });
     const key = m.customProgramCacheKey();
