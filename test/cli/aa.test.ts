@@ -123,7 +123,7 @@ describe('render page anti-aliasing paths', () => {
     // The rasteriser snaps vertices to a sub-pixel grid (WebGL's SUBPIXEL_BITS: 4 on SwiftShader,
     // 1/16 pixel), so camera offsets give every pixel the same few sample positions; the per-pixel
     // jitter moves each pixel's shading point on its own, inside its stratum.
-    // Resolved: threads 10 px and more at the bottom of a coarse plane; the two agree to noise.
+    // Resolved: the bottom rows of a coarsely woven plane (20 threads a unit); the two agree to noise.
     const coarse = mergeParams(presets.denim, { threadsPerUnitU: 20, threadsPerUnitV: 20 });
     if (!coarse.ok) throw new Error(coarse.errors.join('; '));
     const near = await render({ fabric: coarse.params, distance: 'near', variants: [{ ssaa: 8 }, { ssaa: 8, ssaaJitter: 'pixel' }] });

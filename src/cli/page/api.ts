@@ -133,8 +133,8 @@ export interface FabricRenderParams {
   /**
    * Whose jitter the `ssaa` samples have (default 'frame'): 'frame', one jittered offset per
    * render, the same for every pixel (a camera offset: what a renderer's supersampling does);
-   * 'pixel', every pixel its own jitter in every stratum (renders at the strata's centres, the
-   * fabric shaded at a random point of the stratum: WovenFabricMaterial.setShadingJitter). The
+   * 'pixel', every pixel its own jitter in every stratum (the same camera offsets, each pixel's
+   * weave shaded at its own random point of the pass's stratum: WovenFabricMaterial.setShadingJitter). The
    * quality bench's reference uses 'pixel' (shared/MEASURE.md: jittered samples per pixel).
    */
   ssaaJitter?: SsaaJitter;
