@@ -23,7 +23,6 @@ import {
   noisePrefixTable,
   shadeFilteredPixel,
   smoothstep,
-  widenExponent,
   type FilteredPixel,
   type FilteredYarn,
   type Footprint,
@@ -304,8 +303,6 @@ export function bakedYarn(
     varRamp: rVar,
     rampSlope,
     N,
-    nu: widenExponent(params.exponentAlong, fVar),
-    nv: widenExponent(params.exponentAcross, varAcross),
     kd: [kd[0] * brightness, kd[1] * brightness, kd[2] * brightness],
     ks: [ks[0] * brightness, ks[1] * brightness, ks[2] * brightness],
     occlusion: meanOcclusion(flat * N[2] + rampShare * rampN[2], flat * fVar + rampShare * rVar + varAcross),
@@ -320,7 +317,7 @@ export function pointYarn(params: FabricParams, uv: readonly [number, number], w
   const { kd, ks } = yarnColors(f, s);
   return {
     weight, warpUp: s.warpUp, slope: [N[0], N[1]], varAlong: 0, varAcross: 0, rampShare: 0, varRamp: 0, rampSlope: 0,
-    N, nu: params.exponentAlong, nv: params.exponentAcross, kd, ks, occlusion: N[2],
+    N, kd, ks, occlusion: N[2],
   };
 }
 
@@ -348,7 +345,7 @@ export function bakedPixel(params: FabricParams, baked: BakedStatistics, uv: rea
     bakedYarn(params, false, stats, total, beta, weftBright),
   ];
   const exponents: [number, number] = [params.exponentAlong, params.exponentAcross];
-  return { beta, exponents, yarns, lobes: yarns.flatMap((y) => entryLobes(y, exponents)) };
+  return { beta, exponents, yarns, lobes: yarns.flatMap(entryLobes) };
 }
 
 const bakeCache = new WeakMap<FabricParams, BakedStatistics>();

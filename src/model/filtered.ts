@@ -364,9 +364,14 @@ export function boxYarnBrightness(table: NoisePrefixTable, noiseAmount: number, 
 /** Floor of the mean occlusion (a z of 0.1: 84 degrees, as MAX_PERTURBATION_SLOPE). */
 const MIN_OCCLUSION = 0.1;
 
-/** Lobe exponent widened by a slope variance: sigma^2 = 1 / e + variance (PREFILTER_NOTES.md, 1-2). */
-export function widenExponent(e: number, variance: number): number {
-  return 1 / (1 / e + variance);
+/**
+ * The lobe's exponent widened by a uniform spread of slopes of half-width h, whose variance is
+ * h^2 / 3: sigma^2 = 1 / e + variance (PREFILTER_NOTES.md, 1-2), with sigma2 = 1 / e given. Every
+ * entry's exponents are these, so a lobe carries its half-widths only: in the shader each float
+ * of a lobe written to the pixel's lists and read back costs (docs/MODEL.md item 33).
+ */
+export function spreadExponent(sigma2: number, h: number): number {
+  return 1 / (sigma2 + (h * h) / 3);
 }
 
 export function smoothstep(a: number, b: number, x: number): number {
@@ -393,8 +398,6 @@ export interface FilteredYarn {
   /** Mean along-yarn component on the ramps (0 where they tilt both ways alike). */
   rampSlope: number;
   N: Vec3;
-  nu: number;
-  nv: number;
   kd: Vec3;
   ks: Vec3;
   occlusion: number;
@@ -431,8 +434,6 @@ export interface FilteredLobe {
   hAlong: number;
   hDiffuse: number;
   hAcross: number;
-  nu: number;
-  nv: number;
   /**
    * Whether the lobe carries a share of the entry's diffuse (a symmetric mixture's ramp lobe does
    * not: its flat lobe takes the whole diffuse). The shader keeps the diffuse lobes in a list of
@@ -452,7 +453,7 @@ export interface FilteredLobe {
  * 50-77 % too bright); the diffuse, smooth in the normal, takes a symmetric mixture's overall
  * spread once, on the first lobe (one mean), and an asymmetric one's per lobe.
  */
-export function entryLobes(y: FilteredYarn, exponents: readonly [number, number]): FilteredLobe[] {
+export function entryLobes(y: FilteredYarn): FilteredLobe[] {
   const out: FilteredLobe[] = [];
   if (!(y.weight > 0)) return out;
   const r = y.rampShare;
@@ -463,7 +464,7 @@ export function entryLobes(y: FilteredYarn, exponents: readonly [number, number]
   if (r < 1) {
     const hAlong = Math.sqrt(3 * y.varAlong);
     out.push({
-      warpUp: y.warpUp, slope: y.slope, N: y.N, hAlong, hDiffuse: symmetric ? hMix : hAlong, hAcross, nu: y.nu, nv: y.nv,
+      warpUp: y.warpUp, slope: y.slope, N: y.N, hAlong, hDiffuse: symmetric ? hMix : hAlong, hAcross,
       diffuse: true,
       kd: scale(y.kd, y.weight * (symmetric ? 1 : 1 - r)),
       ks: scale(y.ks, y.weight * (1 - r) * y.occlusion),
@@ -475,7 +476,6 @@ export function entryLobes(y: FilteredYarn, exponents: readonly [number, number]
     const hAlong = Math.sqrt(3 * y.varRamp);
     out.push({
       warpUp: y.warpUp, slope, N: perturbedNormal(slope[0], slope[1]), hAlong, hDiffuse: symmetric ? hMix : hAlong, hAcross,
-      nu: widenExponent(exponents[0], y.varRamp), nv: y.nv,
       diffuse: !symmetric || r >= 1,
       kd: scale(y.kd, y.weight * (symmetric ? (r < 1 ? 0 : 1) : r)),
       ks: scale(y.ks, y.weight * r * y.occlusion),
@@ -524,8 +524,6 @@ export function filteredYarn(f: PreparedFabric, uv: readonly [number, number], b
     varRamp: fibreVar + crimpVar,
     rampSlope,
     N,
-    nu: widenExponent(p.exponentAlong, fibreVar),
-    nv: widenExponent(p.exponentAcross, acrossVar),
     kd,
     ks,
     occlusion: meanOcclusion((1 - rampShare) * N[2] + rampShare * rampN[2], fibreVar + rampShare * crimpVar + acrossVar),
@@ -670,8 +668,6 @@ export function stripYarn(
     varRamp: rampVar,
     rampSlope,
     N,
-    nu: widenExponent(p.exponentAlong, fibreVar),
-    nv: widenExponent(p.exponentAcross, acrossVar),
     kd: [kd[0] * brightness, kd[1] * brightness, kd[2] * brightness],
     ks: [ks[0] * brightness, ks[1] * brightness, ks[2] * brightness],
     occlusion: meanOcclusion(N[2], (1 - rampShare) * fibreVar + rampShare * rampVar + acrossVar),
@@ -1012,7 +1008,7 @@ export function filteredPixel(params: FabricParams, uv: readonly [number, number
     if (weftMix.w > 0) yarns.push(stripYarn(f, false, false, 0, 0, weftBrightness, weftMix.w, weftMix.saws()));
   }
   const exponents: [number, number] = [p.exponentAlong, p.exponentAcross];
-  return { beta: cellWeight, exponents, yarns, lobes: yarns.flatMap((y) => entryLobes(y, exponents)) };
+  return { beta: cellWeight, exponents, yarns, lobes: yarns.flatMap(entryLobes) };
 }
 
 /**
@@ -1074,7 +1070,7 @@ export const MAX_LOBE_RATIO = 4;
  * (tangent of the angle). Returns:
  *  - ratio: the Gaussian convolved with the box, a difference of erfs,
  *      u(x) = [Phi((x + h) / sigma) - Phi((x - h) / sigma)] / (2 h),
- *    divided by the Gaussian-widened lobe that widenExponent gives (variance sigma2 + h^2 / 3).
+ *    divided by the Gaussian-widened lobe that spreadExponent gives (variance sigma2 + h^2 / 3).
  *    Multiplying the widened D by it keeps the energy and gives the lobe the box's flat top (the
  *    widened Gaussian over-peaks by up to 1 / 0.72) and the narrow lobe's tails (the widened
  *    one's are far too wide for H beyond the spread's edge);
@@ -1176,14 +1172,14 @@ export function diffuseSpread(warpUp: boolean, mA: number, hA: number, mX: numbe
 /**
  * The specular of one lobe (white, cosine included) averaged over a distribution of normals with
  * mean N spread uniformly by half-widths hAlong and hAcross along and across the yarn: the
- * distribution D at the mean normal with exponents widened by the variances (nu, nv) and reshaped
+ * distribution D at the mean normal with exponents widened by the spreads (spreadExponent) and reshaped
  * by uniformLobe (sigma2: the lobe's own variances, 1 / exponent); the rest of the BRDF (the A&S
  * denominator's max(N.L, N.V), the cosine) at the normal the lobe's light comes from (at a
  * grazing view the mean normal's small N.V would overstate it by 40 %). What depends on the light
  * alone, Fresnel over 4 H.L, is the caller's (shadeFilteredPixel), as is the occlusion (the lobe's ks).
  */
 export function specularFiltered(
-  warpUp: boolean, N: Vec3, H: Vec3, hAlong: number, hAcross: number, nu: number, nv: number,
+  warpUp: boolean, N: Vec3, H: Vec3, hAlong: number, hAcross: number,
   sigma2: readonly [number, number], wi: readonly number[], wo: readonly number[],
 ): number {
   const NoH = dot(N, H);
@@ -1193,7 +1189,7 @@ export function specularFiltered(
   const HoB = dot(H, B);
   const [rT, oT] = uniformLobe(HoT / NoH, sigma2[0], hAlong);
   const [rB, oB] = uniformLobe(HoB / NoH, sigma2[1], hAcross);
-  const D = D_AshikhminShirley(NoH, HoT, HoB, nu, nv) * rT * rB;
+  const D = D_AshikhminShirley(NoH, HoT, HoB, spreadExponent(sigma2[0], hAlong), spreadExponent(sigma2[1], hAcross)) * rT * rB;
   const Nh = normalize([N[0] + oT * T[0] + oB * B[0], N[1] + oT * T[1] + oB * B[1], N[2] + oT * T[2] + oB * B[2]]);
   const NoL = dot(Nh, wi);
   const NoV = dot(Nh, wo);
@@ -1218,7 +1214,7 @@ export function diffuseFiltered(
 export function shadeLobe(
   l: FilteredLobe, H: Vec3, sigma2: readonly [number, number], specScale: number, F0: number, wi: readonly number[], wo: readonly number[],
 ): Vec3 {
-  const spec = specularFiltered(l.warpUp, l.N, H, l.hAlong, l.hAcross, l.nu, l.nv, sigma2, wi, wo) * specScale;
+  const spec = specularFiltered(l.warpUp, l.N, H, l.hAlong, l.hAcross, sigma2, wi, wo) * specScale;
   const diff = l.diffuse ? diffuseFiltered(l.warpUp, l.slope, l.hDiffuse, l.hAcross, wi, wo, F0) : 0;
   return [l.kd[0] * diff + l.ks[0] * spec, l.kd[1] * diff + l.ks[1] * spec, l.kd[2] * diff + l.ks[2] * spec];
 }

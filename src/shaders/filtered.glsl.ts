@@ -185,8 +185,8 @@ float boxYarnBrightness(highp sampler2D table, float noiseAmount, float lo, floa
   return 1.0 - noiseAmount * sum / (hi - lo);
 }
 
-float widenExponent(float e, float variance) {
-  return 1.0 / (1.0 / e + variance);
+float spreadExponent(float sigma2, float h) {
+  return 1.0 / (sigma2 + h * h / 3.0);
 }
 
 float meanOcclusion(float zMean, float variance) {
@@ -203,31 +203,32 @@ struct FilteredYarn {
   float varRamp;
   float rampSlope;
   vec3 N;
-  float nu;
-  float nv;
   vec3 kd;
   vec3 ks;
+  // The noise's brightness of kd and ks, which are the type's colours times it (the lists below
+  // keep it, not the colours).
+  float brightness;
   float occlusion;
 };
 
 // One distribution of normals of an entry for the specular (its flat part or its crimp ramps),
-// and one for the diffuse, with everything that does not depend on the light (entryLobes).
+// and one for the diffuse, with everything that does not depend on the light (entryLobes), in as
+// few floats as it takes: each float of a lobe written to the lists and read back by the lights
+// costs (on SwiftShader 4 more floats a specular lobe made the analytic pixel 12-15 % slower).
+// weight: the lobe's share times the brightness (and the occlusion), positive for a warp lobe,
+// negative for a weft one: the colours are the pixel's type colours (filteredPx), which every
+// entry's are times its brightness. The exponents follow from the half-widths h (along, across;
+// spreadExponent).
 struct FilteredLobe {
-  bool warpUp;
   vec3 N;
-  float hAlong;
-  float hAcross;
-  float nu;
-  float nv;
-  vec3 ks;
+  vec2 h;
+  float weight;
 };
 
 struct FilteredDiffuse {
-  bool warpUp;
   vec2 slope;
-  float hAlong;
-  float hAcross;
-  vec3 kd;
+  vec2 h;
+  float weight;
 };
 
 // A mode with fewer lobes a pixel (the baked mode's BAKED_MAX_LOBES) sizes the lists to them:
@@ -241,6 +242,10 @@ struct FilteredDiffuse {
 
 struct FilteredPixel {
   vec2 exponents;
+  vec3 warpKd;
+  vec3 weftKd;
+  vec3 warpKs;
+  vec3 weftKs;
   FilteredLobe lobes[MAX_FILTERED_LOBES];
   int lobeCount;
   FilteredDiffuse diffuse[MAX_FILTERED_LOBES];
@@ -261,28 +266,22 @@ struct FilteredPixel {
 // decide), and a symmetric crimp mixture's second lobe, which has no diffuse, costs no diffuse.
 FilteredPixel filteredPx;
 
-void pushLobe(bool warpUp, vec3 N, float hAlong, float hAcross, float nu, float nv, vec3 ks) {
+void pushLobe(bool warpUp, vec3 N, float hAlong, float hAcross, float weight) {
   if (filteredPx.lobeCount < MAX_FILTERED_LOBES) {
     int k = filteredPx.lobeCount;
-    filteredPx.lobes[k].warpUp = warpUp;
     filteredPx.lobes[k].N = N;
-    filteredPx.lobes[k].hAlong = hAlong;
-    filteredPx.lobes[k].hAcross = hAcross;
-    filteredPx.lobes[k].nu = nu;
-    filteredPx.lobes[k].nv = nv;
-    filteredPx.lobes[k].ks = ks;
+    filteredPx.lobes[k].h = vec2(hAlong, hAcross);
+    filteredPx.lobes[k].weight = warpUp ? weight : -weight;
     filteredPx.lobeCount++;
   }
 }
 
-void pushDiffuse(bool warpUp, vec2 slope, float hAlong, float hAcross, vec3 kd) {
+void pushDiffuse(bool warpUp, vec2 slope, float hAlong, float hAcross, float weight) {
   if (filteredPx.diffuseCount < MAX_FILTERED_LOBES) {
     int k = filteredPx.diffuseCount;
-    filteredPx.diffuse[k].warpUp = warpUp;
     filteredPx.diffuse[k].slope = slope;
-    filteredPx.diffuse[k].hAlong = hAlong;
-    filteredPx.diffuse[k].hAcross = hAcross;
-    filteredPx.diffuse[k].kd = kd;
+    filteredPx.diffuse[k].h = vec2(hAlong, hAcross);
+    filteredPx.diffuse[k].weight = warpUp ? weight : -weight;
     filteredPx.diffuseCount++;
   }
 }
@@ -304,10 +303,11 @@ void takeEntry(FilteredYarn y) {
     float hRamp = sqrt(3.0 * y.varRamp);
     float hMix = sqrt(3.0 * ((1.0 - r) * y.varAlong + r * y.varRamp));
     float hAcross = sqrt(3.0 * y.varAcross);
-    if (r < 1.0) pushLobe(y.warpUp, y.N, hFlat, hAcross, y.nu, y.nv, y.ks * (y.weight * (1.0 - r) * y.occlusion));
-    if (r > 0.0) pushLobe(y.warpUp, rampN, hRamp, hAcross, widenExponent(filteredPx.exponents.x, y.varRamp), y.nv, y.ks * (y.weight * r * y.occlusion));
-    if (symmetric || r < 1.0) pushDiffuse(y.warpUp, y.slope, symmetric ? hMix : hFlat, hAcross, y.kd * (y.weight * (symmetric ? 1.0 : 1.0 - r)));
-    if (!symmetric && r > 0.0) pushDiffuse(y.warpUp, rs, hRamp, hAcross, y.kd * (y.weight * r));
+    float b = y.weight * y.brightness;
+    if (r < 1.0) pushLobe(y.warpUp, y.N, hFlat, hAcross, b * (1.0 - r) * y.occlusion);
+    if (r > 0.0) pushLobe(y.warpUp, rampN, hRamp, hAcross, b * r * y.occlusion);
+    if (symmetric || r < 1.0) pushDiffuse(y.warpUp, y.slope, symmetric ? hMix : hFlat, hAcross, b * (symmetric ? 1.0 : 1.0 - r));
+    if (!symmetric && r > 0.0) pushDiffuse(y.warpUp, rs, hRamp, hAcross, b * r);
   }
 }
 
@@ -363,9 +363,8 @@ FilteredYarn filteredYarn(FabricParams p, highp usampler2D weave, vec2 uv, float
   o.varRamp = fibreVar + ramp.z;
   o.rampSlope = ramp.y;
   o.N = perturbedNormal(o.slope.x, o.slope.y);
-  o.nu = widenExponent(p.exponentAlong, fibreVar);
-  o.nv = widenExponent(p.exponentAcross, acrossVar);
   yarnColors(p, s, o.kd, o.ks);
+  o.brightness = yarnBrightness(p.noiseAmount, s.yarnIndex, s.warpUp);
   vec3 rampN = s.warpUp ? perturbedNormal(o.slope.x, o.slope.y + ramp.y) : perturbedNormal(o.slope.x + ramp.y, o.slope.y);
   o.occlusion = meanOcclusion((1.0 - ramp.x) * o.N.z + ramp.x * rampN.z, fibreVar + ramp.x * ramp.z + acrossVar);
   return o;
@@ -416,10 +415,9 @@ FilteredYarn stripYarn(FabricParams p, bool warpUp, bool resolved, float acrossL
   o.varRamp = rampVar;
   o.rampSlope = given ? ramp.y : p.yarnCrimp * sawAlong.x;
   o.N = perturbedNormal(o.slope.x, o.slope.y);
-  o.nu = widenExponent(p.exponentAlong, fibreVar);
-  o.nv = widenExponent(p.exponentAcross, acrossVar);
   o.kd = (warpUp ? p.warpDiffuse : p.weftDiffuse) * brightness;
   o.ks = (warpUp ? p.warpSpecular : p.weftSpecular) * brightness;
+  o.brightness = brightness;
   o.occlusion = meanOcclusion(o.N.z, (1.0 - rampShare) * fibreVar + rampShare * rampVar + acrossVar);
   return o;
 }
@@ -538,6 +536,10 @@ void clearFilteredPixel(FabricParams p) {
   filteredPx.exponents = vec2(p.exponentAlong, p.exponentAcross);
   filteredPx.lobeCount = 0;
   filteredPx.diffuseCount = 0;
+  filteredPx.warpKd = p.warpDiffuse;
+  filteredPx.weftKd = p.weftDiffuse;
+  filteredPx.warpKs = p.warpSpecular;
+  filteredPx.weftKs = p.weftSpecular;
   filteredPx.meanN = vec3(0.0);
   filteredPx.meanKd = vec3(0.0);
   filteredPx.meanKs = vec3(0.0);
@@ -774,14 +776,14 @@ float diffuseSpread(bool warpUp, float mA, float hA, float mX, float hX, vec3 wi
   return range.z == 0.0 ? 0.0 : v;
 }
 
-float specularFiltered(bool warpUp, vec3 N, vec3 H, float hAlong, float hAcross, float nu, float nv, vec2 sigma2, vec3 wi, vec3 wo) {
+float specularFiltered(bool warpUp, vec3 N, vec3 H, float hAlong, float hAcross, vec2 sigma2, vec3 wi, vec3 wo) {
   float NoH = dot(N, H);
   YarnFrame fr = yarnFrame(warpUp, N);
   float HoT = dot(H, fr.T);
   float HoB = dot(H, fr.B);
   vec2 lT = uniformLobe(HoT / NoH, sigma2.x, hAlong);
   vec2 lB = uniformLobe(HoB / NoH, sigma2.y, hAcross);
-  float D = D_AshikhminShirley(NoH, HoT, HoB, nu, nv) * lT.x * lB.x;
+  float D = D_AshikhminShirley(NoH, HoT, HoB, spreadExponent(sigma2.x, hAlong), spreadExponent(sigma2.y, hAcross)) * lT.x * lB.x;
   vec3 Nh = normalize(N + lT.y * fr.T + lB.y * fr.B);
   float NoL = dot(Nh, wi);
   float NoV = dot(Nh, wo);
@@ -800,23 +802,33 @@ vec3 shadeFilteredPixel(float F0, vec3 wi, vec3 wo) {
   float HoL = dot(H, wi);
   float specScale = F_Schlick(F0, HoL) / (4.0 * max(HoL, 1e-6));
   vec2 sigma2 = 1.0 / filteredPx.exponents;
-  vec3 o = vec3(0.0);
+  // The lobes' weights summed per type, specular in .x, diffuse in .y; the type colours at the end.
+  vec2 warpSum = vec2(0.0);
+  vec2 weftSum = vec2(0.0);
   // shadeLobe's two halves, each in its loop over its own list. Each loop is written so that its
   // body runs n times, not n + 1 (the exit is tested after it).
   int n = filteredPx.lobeCount;
   for (int k = 0; k < MAX_FILTERED_LOBES; k++) {
     FilteredLobe l = filteredPx.lobes[k];
-    float spec = specularFiltered(l.warpUp, l.N, H, l.hAlong, l.hAcross, l.nu, l.nv, sigma2, wi, wo) * specScale;
-    o += k < n ? l.ks * spec : vec3(0.0);
+    bool warpUp = l.weight >= 0.0;
+    float spec = specularFiltered(warpUp, l.N, H, l.h.x, l.h.y, sigma2, wi, wo) * abs(l.weight);
+    spec = k < n ? spec : 0.0;
+    warpSum.x += warpUp ? spec : 0.0;
+    weftSum.x += warpUp ? 0.0 : spec;
     if (k + 1 >= n) break;
   }
   n = filteredPx.diffuseCount;
   for (int k = 0; k < MAX_FILTERED_LOBES; k++) {
     FilteredDiffuse d = filteredPx.diffuse[k];
-    float diff = diffuseFiltered(d.warpUp, d.slope, d.hAlong, d.hAcross, wi, wo, F0);
-    o += k < n ? d.kd * diff : vec3(0.0);
+    bool warpUp = d.weight >= 0.0;
+    float diff = diffuseFiltered(warpUp, d.slope, d.h.x, d.h.y, wi, wo, F0) * abs(d.weight);
+    diff = k < n ? diff : 0.0;
+    warpSum.y += warpUp ? diff : 0.0;
+    weftSum.y += warpUp ? 0.0 : diff;
     if (k + 1 >= n) break;
   }
+  vec3 o = specScale * (warpSum.x * filteredPx.warpKs + weftSum.x * filteredPx.weftKs)
+         + warpSum.y * filteredPx.warpKd + weftSum.y * filteredPx.weftKd;
   return wi.z <= 0.0 || wo.z <= 0.0 ? vec3(0.0) : o;
 }
 
