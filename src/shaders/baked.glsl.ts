@@ -49,8 +49,6 @@ FilteredYarn bakedYarn(FabricParams p, bool warpUp, float a0, vec2 m1, vec2 m2, 
   o.varRamp = rVar;
   o.rampSlope = hasRamp ? snapSlope(rA - fA) : 0.0;
   o.N = perturbedNormal(o.slope.x, o.slope.y);
-  o.kd = (warpUp ? p.warpDiffuse : p.weftDiffuse) * brightness;
-  o.ks = (warpUp ? p.warpSpecular : p.weftSpecular) * brightness;
   o.brightness = brightness;
   vec3 rampN = warpUp ? perturbedNormal(o.slope.x, o.slope.y + o.rampSlope) : perturbedNormal(o.slope.x + o.rampSlope, o.slope.y);
   o.occlusion = meanOcclusion(flat_ * o.N.z + rampShare * rampN.z, flat_ * fVar + rampShare * rVar + varAcross);
@@ -70,7 +68,6 @@ FilteredYarn pointYarn(FabricParams p, highp usampler2D weave, vec2 uv, float we
   o.varRamp = 0.0;
   o.rampSlope = 0.0;
   o.N = N;
-  yarnColors(p, s, o.kd, o.ks);
   o.brightness = yarnBrightness(p.noiseAmount, s.yarnIndex, s.warpUp);
   o.occlusion = N.z;
   return o;

@@ -203,10 +203,8 @@ struct FilteredYarn {
   float varRamp;
   float rampSlope;
   vec3 N;
-  vec3 kd;
-  vec3 ks;
-  // The noise's brightness of kd and ks, which are the type's colours times it (the lists below
-  // keep it, not the colours).
+  // The noise's brightness: the entry's colours are its type's times it (the model's kd and ks;
+  // the pixel's type colours are filteredPx's).
   float brightness;
   float occlusion;
 };
@@ -295,15 +293,15 @@ void takeEntry(FilteredYarn y) {
     vec3 rampN = perturbedNormal(rs.x, rs.y);
     // The mean normal of the flat part and the ramps.
     filteredPx.meanN += y.weight * ((1.0 - r) * y.N + r * rampN);
-    filteredPx.meanKd += y.weight * y.kd;
-    filteredPx.meanKs += y.weight * y.ks;
+    float b = y.weight * y.brightness;
+    filteredPx.meanKd += b * (y.warpUp ? filteredPx.warpKd : filteredPx.weftKd);
+    filteredPx.meanKs += b * (y.warpUp ? filteredPx.warpKs : filteredPx.weftKs);
     filteredPx.meanOcclusion += y.weight * y.occlusion;
     bool symmetric = y.rampSlope == 0.0;
     float hFlat = sqrt(3.0 * y.varAlong);
     float hRamp = sqrt(3.0 * y.varRamp);
     float hMix = sqrt(3.0 * ((1.0 - r) * y.varAlong + r * y.varRamp));
     float hAcross = sqrt(3.0 * y.varAcross);
-    float b = y.weight * y.brightness;
     if (r < 1.0) pushLobe(y.warpUp, y.N, hFlat, hAcross, b * (1.0 - r) * y.occlusion);
     if (r > 0.0) pushLobe(y.warpUp, rampN, hRamp, hAcross, b * r * y.occlusion);
     if (symmetric || r < 1.0) pushDiffuse(y.warpUp, y.slope, symmetric ? hMix : hFlat, hAcross, b * (symmetric ? 1.0 : 1.0 - r));
@@ -363,7 +361,6 @@ FilteredYarn filteredYarn(FabricParams p, highp usampler2D weave, vec2 uv, float
   o.varRamp = fibreVar + ramp.z;
   o.rampSlope = ramp.y;
   o.N = perturbedNormal(o.slope.x, o.slope.y);
-  yarnColors(p, s, o.kd, o.ks);
   o.brightness = yarnBrightness(p.noiseAmount, s.yarnIndex, s.warpUp);
   vec3 rampN = s.warpUp ? perturbedNormal(o.slope.x, o.slope.y + ramp.y) : perturbedNormal(o.slope.x + ramp.y, o.slope.y);
   o.occlusion = meanOcclusion((1.0 - ramp.x) * o.N.z + ramp.x * rampN.z, fibreVar + ramp.x * ramp.z + acrossVar);
@@ -415,8 +412,6 @@ FilteredYarn stripYarn(FabricParams p, bool warpUp, bool resolved, float acrossL
   o.varRamp = rampVar;
   o.rampSlope = given ? ramp.y : p.yarnCrimp * sawAlong.x;
   o.N = perturbedNormal(o.slope.x, o.slope.y);
-  o.kd = (warpUp ? p.warpDiffuse : p.weftDiffuse) * brightness;
-  o.ks = (warpUp ? p.warpSpecular : p.weftSpecular) * brightness;
   o.brightness = brightness;
   o.occlusion = meanOcclusion(o.N.z, (1.0 - rampShare) * fibreVar + rampShare * rampVar + acrossVar);
   return o;
