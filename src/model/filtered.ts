@@ -294,15 +294,30 @@ export const CELL_LEVEL_END = 1.0;
 
 /**
  * The strip level's strips run along the footprint box's long axis, which swaps where the box is
- * square: the strips' weight fades out (to the cell level) as the box's long-to-short ratio falls
- * from STRIP_ASPECT_FULL to 1, so the swap is invisible.
+ * square: the strips' weight fades out as the box's long-to-short ratio falls from
+ * STRIP_ASPECT_FULL to STRIP_ASPECT_START, so the swap is invisible. The weight it loses goes to
+ * the yarn level (the cells, each exact) where the slices' bounding box is small enough for the
+ * yarn level's cells (yarnSpanShare), else to the cell level (docs/MODEL.md item 34).
  */
-export const STRIP_ASPECT_FULL = 1.5;
+export const STRIP_ASPECT_START = 1.5;
+export const STRIP_ASPECT_FULL = 2;
 
-/** The strip level's share of the strip weight for a box of sides su, sv (STRIP_ASPECT_FULL). */
+/** The strip level's share of the strip weight for a box of sides su, sv (STRIP_ASPECT_START to STRIP_ASPECT_FULL). */
 export function stripAspect(su: number, sv: number): number {
   const lo = Math.min(su, sv);
-  return lo > 0 ? smoothstep(1, STRIP_ASPECT_FULL, Math.max(su, sv) / lo) : 1;
+  return lo > 0 ? smoothstep(STRIP_ASPECT_START, STRIP_ASPECT_FULL, Math.max(su, sv) / lo) : 1;
+}
+
+/**
+ * The share of the strips' faded weight that the yarn level takes: 1 while the long side of the
+ * slices' bounding box is under YARN_SPAN_START cells, 0 from YARN_SPAN_END, at which a box can
+ * still overlap only MAX_CELLS_SPANNED cells a side.
+ */
+export const YARN_SPAN_START = 1.5;
+export const YARN_SPAN_END = 2;
+
+export function yarnSpanShare(outer: readonly [number, number, number, number]): number {
+  return 1 - smoothstep(YARN_SPAN_START, YARN_SPAN_END, Math.max(outer[2] - outer[0], outer[3] - outer[1]));
 }
 
 /**
@@ -954,10 +969,12 @@ export function filteredPixel(params: FabricParams, uv: readonly [number, number
     stripWeight += sb.weight * bL * (1 - bS);
     cellWeight += sb.weight * bL * bS;
   }
-  const betaLong = 1 - yarnLevel;
   const aspect = stripAspect(su, sv);
-  cellWeight += (1 - aspect) * stripWeight;
+  const toYarns = yarnSpanShare(outer);
+  yarnLevel += (1 - aspect) * toYarns * stripWeight;
+  cellWeight += (1 - aspect) * (1 - toYarns) * stripWeight;
   stripWeight *= aspect;
+  const betaLong = 1 - yarnLevel;
   // Yarn level: the cells under the slices (at most MAX_CELLS_SPANNED a side); each is shaded with
   // its detail filtered over the slices' parts in it as one box, weighted by their share (the
   // box's exact overlap when there is one slice). (The GLSL loops over the cells and, in each, the

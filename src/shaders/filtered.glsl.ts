@@ -6,6 +6,9 @@ import {
   CELL_LEVEL_END,
   CELL_LEVEL_START,
   STRIP_ASPECT_FULL,
+  STRIP_ASPECT_START,
+  YARN_SPAN_END,
+  YARN_SPAN_START,
   MAX_CELLS_SPANNED,
   MAX_FILTERED_LOBES,
   MAX_LOBE_RATIO,
@@ -31,7 +34,10 @@ export const filteredGlsl = /* glsl */ `
 #define PREFILTER_THRESHOLD_METRES ${f(PREFILTER_THRESHOLD_METRES)}
 #define CELL_LEVEL_START ${f(CELL_LEVEL_START)}
 #define CELL_LEVEL_END ${f(CELL_LEVEL_END)}
+#define STRIP_ASPECT_START ${f(STRIP_ASPECT_START)}
 #define STRIP_ASPECT_FULL ${f(STRIP_ASPECT_FULL)}
+#define YARN_SPAN_START ${f(YARN_SPAN_START)}
+#define YARN_SPAN_END ${f(YARN_SPAN_END)}
 // The material's footprintSlices (1: no slicing).
 #ifndef WEFT_SHEAR_SLICES
 #define WEFT_SHEAR_SLICES ${SHEAR_SLICES}
@@ -570,10 +576,13 @@ void filteredPixel(FabricParams p, highp usampler2D weave, highp usampler2D sat,
     outer = vec4(min(outer.xy, sb.xy), max(outer.zw, sb.zw));
     if (s + 1 >= sl.end) break;
   }
-  // stripAspect: the strips fade into the cell level where the box is square.
+  // stripAspect: the strips fade out where the box is square, into the yarn level while the
+  // slices' bounding box is small enough for its cells (yarnSpanShare), else into the cell level.
   float shortSide = min(box.x, box.y);
-  float aspect = shortSide > 0.0 ? smoothstep(1.0, STRIP_ASPECT_FULL, max(box.x, box.y) / shortSide) : 1.0;
-  cellWeight += (1.0 - aspect) * stripWeight;
+  float aspect = shortSide > 0.0 ? smoothstep(STRIP_ASPECT_START, STRIP_ASPECT_FULL, max(box.x, box.y) / shortSide) : 1.0;
+  float toYarns = 1.0 - smoothstep(YARN_SPAN_START, YARN_SPAN_END, max(outer.z - outer.x, outer.w - outer.y));
+  yarnLevel += (1.0 - aspect) * toYarns * stripWeight;
+  cellWeight += (1.0 - aspect) * (1.0 - toYarns) * stripWeight;
   stripWeight *= aspect;
   // Every level is a loop with as many iterations as it has cells, strips or slices at this pixel,
   // 0 where it has no weight: a CPU rasteriser's quad runs a loop body as often as its busiest

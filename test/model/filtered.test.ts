@@ -132,6 +132,65 @@ describe("the analytic mode's strip level (footprints long on one axis, short on
   });
 });
 
+describe("between the strip level and the others (boxes near square, under two cells)", () => {
+  /**
+   * Where a box is under a cell on its short side and its long-to-short ratio falls from
+   * STRIP_ASPECT_FULL to STRIP_ASPECT_START, the strip level fades out (stripAspect); its weight
+   * goes to the yarn level while the slices' bounding box spans under YARN_SPAN_END cells
+   * (yarnSpanShare), else to the cell level. Against the brute-force box average (relative, of
+   * the brightest channel), short sides 0.5 to 1 cell, ratios 1.1 to 1.8, both orientations.
+   * Measured RMS (this test's console): denim 6.0 %, red twill 3.3 %, satin 8.0 %, plain 1.5 %.
+   * The same cases as before this routing (the fade from ratio 1 to 1.5, its weight all to the
+   * cell level): 7.8 %, 4.7 %, 8.8 %, 1.8 %. Each bound lies between the two (docs/MODEL.md
+   * item 34).
+   */
+  const BOUNDS = { denim: 0.07, redTwill: 0.04, satin5: 0.085, plain: 0.017 } as const;
+  it.each(['denim', 'redTwill', 'satin5', 'plain'] as const)('%s: within its bound of the box average', (name) => {
+    const p = presets[name];
+    const errs: number[] = [];
+    for (const s of [0.5, 0.75, 1]) {
+      for (const ratio of [1.1, 1.4, 1.8]) {
+        for (const swap of [false, true]) {
+          for (const uv of [[0.0123, 0.0456], [0.3001, 0.7003]] as [number, number][]) {
+            const [cu, cv] = swap ? [s * ratio, s] : [s, s * ratio];
+            const fp: Footprint = { dUVdx: [cu / p.threadsPerUnitU, 0], dUVdy: [0, cv / p.threadsPerUnitV] };
+            for (const [wi, wo] of dirs) {
+              const ref = boxAverage(p, uv, fp, wi, wo, 100);
+              const got = evaluateFabricFiltered(p, { uv, wi, wo }, fp);
+              errs.push(Math.max(...[0, 1, 2].map((c) => Math.abs(got[c] - ref[c]))) / Math.max(...ref));
+            }
+          }
+        }
+      }
+    }
+    const rms = Math.sqrt(errs.reduce((a, e) => a + e * e, 0) / errs.length);
+    console.info(`${name} near-square boxes: rms ${(100 * rms).toFixed(1)} %, worst ${(100 * Math.max(...errs)).toFixed(1)} %`);
+    expect(rms).toBeLessThan(BOUNDS[name]);
+  });
+
+  it('is continuous as the box lengthens through both fades', () => {
+    // Short side 0.8 cells, long side 0.8 to 2.2 cells: the ratio crosses 1.5 to 2 (the strips'
+    // fade) and the long side 1.5 to 2 (the yarn level's). No step of 1/200 of the range may jump
+    // (measured: largest steps 0.32 % denim, 0.61 % satin; before this routing 0.32 % and 0.37 %).
+    for (const name of ['denim', 'satin5'] as const) {
+      const p = presets[name];
+      const uv: [number, number] = [0.0123, 0.0456];
+      const [wi, wo] = dirs[1];
+      let prev: Vec3 | null = null;
+      let worst = 0;
+      for (let k = 0; k <= 200; k++) {
+        const long = 0.8 + (1.4 * k) / 200;
+        const fp: Footprint = { dUVdx: [0.8 / p.threadsPerUnitU, 0], dUVdy: [0, long / p.threadsPerUnitV] };
+        const e = evaluateFabricFiltered(p, { uv, wi, wo }, fp);
+        if (prev) worst = Math.max(worst, Math.max(...[0, 1, 2].map((c) => Math.abs(e[c] - prev![c]))) / Math.max(...e));
+        prev = e;
+      }
+      console.info(`${name}: largest step ${(100 * worst).toFixed(2)} %`);
+      expect(worst).toBeLessThan(0.01);
+    }
+  });
+});
+
 describe('sheared footprints (footprintSlicing)', () => {
   /** Brute-force average of evaluateFabric over the footprint parallelogram itself (n x n midpoints of the pixel). */
   function parallelogramAverage(p: FabricParams, uv: [number, number], fp: Footprint, wi: Vec3, wo: Vec3, n = 48): Vec3 {
