@@ -971,9 +971,9 @@ export function filteredPixel(params: FabricParams, uv: readonly [number, number
   }
   const aspect = stripAspect(su, sv);
   const toYarns = yarnSpanShare(outer);
-  yarnLevel += (1 - aspect) * toYarns * stripWeight;
+  yarnLevel += toYarns * stripWeight;
   cellWeight += (1 - aspect) * (1 - toYarns) * stripWeight;
-  stripWeight *= aspect;
+  stripWeight *= aspect * (1 - toYarns);
   const betaLong = 1 - yarnLevel;
   // Yarn level: the cells under the slices (at most MAX_CELLS_SPANNED a side); each is shaded with
   // its detail filtered over the slices' parts in it as one box, weighted by their share (the

@@ -581,9 +581,9 @@ void filteredPixel(FabricParams p, highp usampler2D weave, highp usampler2D sat,
   float shortSide = min(box.x, box.y);
   float aspect = shortSide > 0.0 ? smoothstep(STRIP_ASPECT_START, STRIP_ASPECT_FULL, max(box.x, box.y) / shortSide) : 1.0;
   float toYarns = 1.0 - smoothstep(YARN_SPAN_START, YARN_SPAN_END, max(outer.z - outer.x, outer.w - outer.y));
-  yarnLevel += (1.0 - aspect) * toYarns * stripWeight;
+  yarnLevel += toYarns * stripWeight;
   cellWeight += (1.0 - aspect) * (1.0 - toYarns) * stripWeight;
-  stripWeight *= aspect;
+  stripWeight *= aspect * (1.0 - toYarns);
   // Every level is a loop with as many iterations as it has cells, strips or slices at this pixel,
   // 0 where it has no weight: a CPU rasteriser's quad runs a loop body as often as its busiest
   // lane needs (at least once) but both sides of every branch, so a level behind an if would cost

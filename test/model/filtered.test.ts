@@ -132,24 +132,24 @@ describe("the analytic mode's strip level (footprints long on one axis, short on
   });
 });
 
-describe("between the strip level and the others (boxes near square, under two cells)", () => {
+describe("between the strip level and the others (boxes under two cells long)", () => {
   /**
-   * Where a box is under a cell on its short side and its long-to-short ratio falls from
-   * STRIP_ASPECT_FULL to STRIP_ASPECT_START, the strip level fades out (stripAspect); its weight
-   * goes to the yarn level while the slices' bounding box spans under YARN_SPAN_END cells
-   * (yarnSpanShare), else to the cell level. Against the brute-force box average (relative, of
-   * the brightest channel), short sides 0.5 to 1 cell, ratios 1.1 to 1.8, both orientations.
-   * Measured RMS (this test's console): denim 6.0 %, red twill 3.3 %, satin 8.0 %, plain 1.5 %.
-   * The same cases as before this routing (the fade from ratio 1 to 1.5, its weight all to the
-   * cell level): 7.8 %, 4.7 %, 8.8 %, 1.8 %. Each bound lies between the two (docs/MODEL.md
-   * item 34).
+   * Where a box is under a cell on its short side, the strip level's weight goes to the yarn
+   * level (the cells, each exact) while the slices' bounding box is under YARN_SPAN_START cells
+   * long, fading to none at YARN_SPAN_END (yarnSpanShare); beyond, the strips take it, faded into
+   * the cell level as the long-to-short ratio falls from STRIP_ASPECT_FULL to STRIP_ASPECT_START
+   * (stripAspect). Against the brute-force box average (relative, of the brightest channel),
+   * short sides 0.5 to 1 cell, ratios 1.1 to 2.4, both orientations. Measured RMS: denim 5.2 %,
+   * red twill 3.2 %, satin 8.0 %, plain 1.4 %. The same cases before (all the weight to the
+   * strips, faded into the cell level from ratio 1.5 to 1): 7.5 %, 4.6 %, 9.9 %, 1.8 %. Each bound
+   * lies between the two (docs/MODEL.md item 34).
    */
-  const BOUNDS = { denim: 0.07, redTwill: 0.04, satin5: 0.085, plain: 0.017 } as const;
+  const BOUNDS = { denim: 0.065, redTwill: 0.04, satin5: 0.09, plain: 0.016 } as const;
   it.each(['denim', 'redTwill', 'satin5', 'plain'] as const)('%s: within its bound of the box average', (name) => {
     const p = presets[name];
     const errs: number[] = [];
     for (const s of [0.5, 0.75, 1]) {
-      for (const ratio of [1.1, 1.4, 1.8]) {
+      for (const ratio of [1.1, 1.4, 1.8, 2.4]) {
         for (const swap of [false, true]) {
           for (const uv of [[0.0123, 0.0456], [0.3001, 0.7003]] as [number, number][]) {
             const [cu, cv] = swap ? [s * ratio, s] : [s, s * ratio];
@@ -164,13 +164,13 @@ describe("between the strip level and the others (boxes near square, under two c
       }
     }
     const rms = Math.sqrt(errs.reduce((a, e) => a + e * e, 0) / errs.length);
-    console.info(`${name} near-square boxes: rms ${(100 * rms).toFixed(1)} %, worst ${(100 * Math.max(...errs)).toFixed(1)} %`);
+    console.info(`${name} boxes under two cells: rms ${(100 * rms).toFixed(1)} %, worst ${(100 * Math.max(...errs)).toFixed(1)} %`);
     expect(rms).toBeLessThan(BOUNDS[name]);
   });
 
   it('is continuous as the box lengthens through both fades', () => {
-    // Short side 0.8 cells, long side 0.8 to 2.2 cells: the ratio crosses 1.5 to 2 (the strips'
-    // fade) and the long side 1.5 to 2 (the yarn level's). No step of 1/200 of the range may jump
+    // Short side 0.8 cells, long side 0.8 to 2.2 cells: the long side crosses 1.5 to 2 (the yarn
+    // level's fade) and the ratio 1.5 to 2 (the strips'). No step of 1/200 of the range may jump
     // (measured: largest steps 0.32 % denim, 0.61 % satin; before this routing 0.32 % and 0.37 %).
     for (const name of ['denim', 'satin5'] as const) {
       const p = presets[name];
@@ -211,11 +211,14 @@ describe('sheared footprints (footprintSlicing)', () => {
    * The pixel's x side along u, its y side sheared along u by `shear` times its length (a twill's
    * diagonal runs along the shear for shear 1). RMS over 12 positions of the error relative to the
    * brightest channel. Measured (this test's console): denim at 1 cell, shear 1: 12.1 % with one
-   * box, 2.9 % sliced; at 2 cells 21.9 % and 2.2 %; worst sliced 7.3 % (satin, 1 cell, shear 2,
+   * box, 1.9 % sliced; at 2 cells 21.9 % and 1.5 %; worst sliced 7.3 % (satin, 1 cell, shear 2,
    * 9.9 % with one box). Every case is below SLICED_TOLERANCE; where the single box is off by more
    * than 5 %, slicing takes at least a quarter of its error away; and nowhere is slicing more than
-   * a point worse (plain at half a cell, shear 1: 1.1 % to 1.8 %: the slices' parts in a cell are
-   * merged into one box, which loses how u and v correlate inside it).
+   * 1.5 points worse. Where it is worse, the slices' parts in a cell are merged into one box, which
+   * loses how u and v correlate inside it: plain at half a cell, shear 1: 1.1 % to 1.8 %; satin at
+   * half a cell, shear 2: 2.6 % to 3.9 % (a point before docs/MODEL.md item 34, when that
+   * footprint's one box, 1.1 x 0.5 cells, went to the strips at 15.0 %; it now goes to the yarn
+   * level, and its sliced error is unchanged).
    */
   const SLICED_TOLERANCE = 0.1;
   it.each(['denim', 'redTwill', 'satin5', 'plain'] as const)('%s: slices bring a sheared footprint close to its parallelogram average', (name) => {
@@ -240,7 +243,7 @@ describe('sheared footprints (footprintSlicing)', () => {
         const [r1, r4] = [Math.sqrt(e1), Math.sqrt(e4)];
         rows.push(`${cells} cells shear ${shear}: ${(100 * r1).toFixed(1)} % -> ${(100 * r4).toFixed(1)} %`);
         expect(r4, `${name} ${cells} cells shear ${shear}`).toBeLessThan(SLICED_TOLERANCE);
-        expect(r4, `${name} ${cells} cells shear ${shear}`).toBeLessThan(r1 + 0.01);
+        expect(r4, `${name} ${cells} cells shear ${shear}`).toBeLessThan(r1 + 0.015);
         if (r1 > 0.05) expect(r4, `${name} ${cells} cells shear ${shear}`).toBeLessThan(0.75 * r1);
       }
     }
