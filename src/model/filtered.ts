@@ -294,10 +294,9 @@ export const CELL_LEVEL_END = 1.0;
 
 /**
  * The strip level's strips run along the footprint box's long axis, which swaps where the box is
- * square: the strips' weight fades out as the box's long-to-short ratio falls from
- * STRIP_ASPECT_FULL to STRIP_ASPECT_START, so the swap is invisible. The weight it loses goes to
- * the yarn level (the cells, each exact) where the slices' bounding box is small enough for the
- * yarn level's cells (yarnSpanShare), else to the cell level (docs/MODEL.md item 34).
+ * square: the strips' weight fades into the cell level as the box's long-to-short ratio falls
+ * from STRIP_ASPECT_FULL to STRIP_ASPECT_START, so the swap is invisible. (Under two cells long
+ * the yarn level takes the strips' weight first: yarnSpanShare, docs/MODEL.md item 34.)
  */
 export const STRIP_ASPECT_START = 1.5;
 export const STRIP_ASPECT_FULL = 2;
@@ -309,9 +308,9 @@ export function stripAspect(su: number, sv: number): number {
 }
 
 /**
- * The share of the strips' faded weight that the yarn level takes: 1 while the long side of the
- * slices' bounding box is under YARN_SPAN_START cells, 0 from YARN_SPAN_END, at which a box can
- * still overlap only MAX_CELLS_SPANNED cells a side.
+ * The share of the strip level's weight that the yarn level (the cells, each exact) takes
+ * instead: 1 while the long side of the slices' bounding box is under YARN_SPAN_START cells, 0
+ * from YARN_SPAN_END, under which a box overlaps at most MAX_CELLS_SPANNED cells a side.
  */
 export const YARN_SPAN_START = 1.5;
 export const YARN_SPAN_END = 2;

@@ -576,8 +576,8 @@ void filteredPixel(FabricParams p, highp usampler2D weave, highp usampler2D sat,
     outer = vec4(min(outer.xy, sb.xy), max(outer.zw, sb.zw));
     if (s + 1 >= sl.end) break;
   }
-  // stripAspect: the strips fade out where the box is square, into the yarn level while the
-  // slices' bounding box is small enough for its cells (yarnSpanShare), else into the cell level.
+  // yarnSpanShare: the yarn level takes the strips' weight while the slices' bounding box is small
+  // enough for its cells; stripAspect: the rest fades into the cell level where the box is square.
   float shortSide = min(box.x, box.y);
   float aspect = shortSide > 0.0 ? smoothstep(STRIP_ASPECT_START, STRIP_ASPECT_FULL, max(box.x, box.y) / shortSide) : 1.0;
   float toYarns = 1.0 - smoothstep(YARN_SPAN_START, YARN_SPAN_END, max(outer.z - outer.x, outer.w - outer.y));

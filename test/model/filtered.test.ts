@@ -66,9 +66,10 @@ describe("Weft's analytic prefilter (evaluateFabricFiltered)", () => {
    *    spread (erf), evaluated at the normal its light comes from; the crimp is a mixture of flat
    *    float and ramps.
    *  - footprints under a cell (the yarn level, up to 3 x 3 cells exactly): TOLERANCE_YARNS.
-   *    Measured worst 17.9 % (satin at 0.7 cells; denim 16.1 % at 0.3 cells, near the mirror
-   *    direction, where the box covers part of a narrow highlight and the rest of the yarn's
-   *    spread is summarised by its variance).
+   *    Measured worst 16.1 % (denim at 0.3 cells, near the mirror direction, where the box covers
+   *    part of a narrow highlight and the rest of the yarn's spread is summarised by its
+   *    variance; satin 15.3 % at 0.7 cells, 17.9 % before docs/MODEL.md item 34 sent square boxes
+   *    under two cells to the yarn level instead of partly to the cell level).
    */
   const TOLERANCE_CELLS = 0.08;
   const TOLERANCE_YARNS = 0.2;
