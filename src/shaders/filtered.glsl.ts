@@ -423,6 +423,16 @@ FilteredYarn stripYarn(FabricParams p, bool warpUp, bool resolved, float acrossL
   return o;
 }
 
+float stripAspect(float su, float sv) {
+  float lo = min(su, sv);
+  return lo > 0.0 ? smoothstep(STRIP_ASPECT_START, STRIP_ASPECT_FULL, max(su, sv) / lo) : 1.0;
+}
+
+// outer: the slices' bounding box (u0, v0, u1, v1) in cells.
+float yarnSpanShare(vec4 outer) {
+  return 1.0 - smoothstep(YARN_SPAN_START, YARN_SPAN_END, max(outer.z - outer.x, outer.w - outer.y));
+}
+
 // The footprint's slicing (footprintSlicing): its sides in cells, the spread, slices per side,
 // the weight of slicing across a, and the virtual slices [first, end).
 struct FootprintSlicing {
@@ -576,11 +586,10 @@ void filteredPixel(FabricParams p, highp usampler2D weave, highp usampler2D sat,
     outer = vec4(min(outer.xy, sb.xy), max(outer.zw, sb.zw));
     if (s + 1 >= sl.end) break;
   }
-  // yarnSpanShare: the yarn level takes the strips' weight while the slices' bounding box is small
-  // enough for its cells; stripAspect: the rest fades into the cell level where the box is square.
-  float shortSide = min(box.x, box.y);
-  float aspect = shortSide > 0.0 ? smoothstep(STRIP_ASPECT_START, STRIP_ASPECT_FULL, max(box.x, box.y) / shortSide) : 1.0;
-  float toYarns = 1.0 - smoothstep(YARN_SPAN_START, YARN_SPAN_END, max(outer.z - outer.x, outer.w - outer.y));
+  // The yarn level takes the strips' weight while the slices' bounding box is small enough for
+  // its cells; the rest fades into the cell level where the box is square.
+  float aspect = stripAspect(box.x, box.y);
+  float toYarns = yarnSpanShare(outer);
   yarnLevel += toYarns * stripWeight;
   cellWeight += (1.0 - aspect) * (1.0 - toYarns) * stripWeight;
   stripWeight *= aspect * (1.0 - toYarns);

@@ -4,7 +4,7 @@ import {
   lodAlpha, prepareFabric, presets, warpCoverageInBox, fract, normalize, type FabricParams, type Footprint, type Vec3,
   boxYarnBrightness, diffuseSpread, Fd_AshikhminShirley, noisePrefixTable, normalMass, NOISE_PERIOD, perturbedNormal, uniformLobe,
   yarnBrightness, yarnNoise, footprintSlice, footprintSlicing, SHEAR_SLICES, SHEAR_START,
-  boundingBox, cellsSpanned, crimpOverRange, crimpSlope, footprintSliceBoxes, MAX_CELLS_SPANNED, sliceParts,
+  boundingBox, cellsSpanned, crimpOverRange, crimpSlope, footprintSliceBoxes, MAX_CELLS_SPANNED, sliceParts, yarnSpanShare,
 } from '../../src/model/index.ts';
 import { boxAverage, dirs, isotropic } from '../helpers/footprint.ts';
 
@@ -167,6 +167,21 @@ describe("between the strip level and the others (boxes under two cells long)", 
     const rms = Math.sqrt(errs.reduce((a, e) => a + e * e, 0) / errs.length);
     console.info(`${name} boxes under two cells: rms ${(100 * rms).toFixed(1)} %, worst ${(100 * Math.max(...errs)).toFixed(1)} %`);
     expect(rms).toBeLessThan(BOUNDS[name]);
+  });
+
+  it('gives the yarn level only boxes whose every cell it reaches (yarnSpanShare)', () => {
+    expect(yarnSpanShare([0.2, 0.3, 1.6, 1.1])).toBe(1);
+    expect(yarnSpanShare([0.2, 0.3, 2.2, 1.1])).toBe(0);
+    const mid = yarnSpanShare([0.2, 0.3, 1.95, 1.1]);
+    expect(mid).toBeGreaterThan(0);
+    expect(mid).toBeLessThan(1);
+    // Wherever it is above 0, the box overlaps at most MAX_CELLS_SPANNED cells a side, wherever it lies.
+    for (let k = 0; k < 2000; k++) {
+      const x0 = -3 + 0.00713 * k;
+      const len = (0.3 + 0.00091 * k) % 2.2;
+      const box: [number, number, number, number] = [x0, 0.25, x0 + len, 0.75];
+      if (yarnSpanShare(box) > 0) expect(Math.ceil(box[2]) - Math.floor(box[0])).toBeLessThanOrEqual(MAX_CELLS_SPANNED);
+    }
   });
 
   it('is continuous as the box lengthens through both fades', () => {
