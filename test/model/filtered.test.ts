@@ -232,9 +232,9 @@ describe('sheared footprints (footprintSlicing)', () => {
    * than 5 %, slicing takes at least a quarter of its error away; and nowhere is slicing more than
    * 1.5 points worse. Where it is worse, the slices' parts in a cell are merged into one box, which
    * loses how u and v correlate inside it: plain at half a cell, shear 1: 1.1 % to 1.8 %; satin at
-   * half a cell, shear 2: 2.6 % to 3.9 % (a point before docs/MODEL.md item 34, when that
-   * footprint's one box, 1.1 x 0.5 cells, went to the strips at 15.0 %; it now goes to the yarn
-   * level, and its sliced error is unchanged).
+   * half a cell, shear 2: 2.6 % to 3.9 %. (The allowance was one point until docs/MODEL.md item
+   * 34 sent that footprint's one box, 1.1 x 0.5 cells, from the strips, at 15.0 %, to the yarn
+   * level; its sliced error is unchanged.)
    */
   const SLICED_TOLERANCE = 0.1;
   it.each(['denim', 'redTwill', 'satin5', 'plain'] as const)('%s: slices bring a sheared footprint close to its parallelogram average', (name) => {
