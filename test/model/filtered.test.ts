@@ -184,25 +184,56 @@ describe("between the strip level and the others (boxes under two cells long)", 
     }
   });
 
+  /**
+   * The largest step of the filtered value between neighbouring boxes of a path, and its largest
+   * excess over the brute-force box average's own step there (both relative to the brightest
+   * channel). Where the box's end enters a cell the average itself moves, so the excess, not the
+   * step, tells a jump from the signal.
+   */
+  function pathSteps(p: FabricParams, boxAt: (t: number) => [number, number]): { step: number; excess: number } {
+    const uv: [number, number] = [0.0123, 0.0456];
+    const [wi, wo] = dirs[1];
+    let prev: { e: Vec3; r: Vec3 } | null = null;
+    let step = 0;
+    let excess = 0;
+    const change = (a: Vec3, b: Vec3) => Math.max(...[0, 1, 2].map((c) => Math.abs(a[c] - b[c]))) / Math.max(...a);
+    for (let k = 0; k <= 200; k++) {
+      const [cu, cv] = boxAt(k / 200);
+      const fp: Footprint = { dUVdx: [cu / p.threadsPerUnitU, 0], dUVdy: [0, cv / p.threadsPerUnitV] };
+      const e = evaluateFabricFiltered(p, { uv, wi, wo }, fp);
+      const r = boxAverage(p, uv, fp, wi, wo, 100);
+      if (prev) {
+        const d = change(e, prev.e);
+        step = Math.max(step, d);
+        excess = Math.max(excess, d - change(r, prev.r));
+      }
+      prev = { e, r };
+    }
+    return { step, excess };
+  }
+
   it('is continuous as the box lengthens through both fades', () => {
     // Short side 0.8 cells, long side 0.8 to 2.2 cells: the long side crosses 1.5 to 2 (the yarn
-    // level's fade) and the ratio 1.5 to 2 (the strips'). No step of 1/200 of the range may jump
-    // (measured: largest steps 0.32 % denim, 0.61 % satin; before this routing 0.32 % and 0.37 %).
+    // level's fade) and the ratio 1.5 to 2 (the strips'). No step of 1/200 of the range may move
+    // more than 1 % faster than the box average (measured: largest excess 0.22 % denim, 0.38 %
+    // satin; largest steps 0.32 % and 0.61 %, as before this routing 0.32 % and 0.37 %). With the
+    // cell level's fade from 0.7 cells (tried in docs/MODEL.md item 36) the satin step was 1.16 %,
+    // excess 0.91 %, where the box's end enters the cells of a float's end.
     for (const name of ['denim', 'satin5'] as const) {
-      const p = presets[name];
-      const uv: [number, number] = [0.0123, 0.0456];
-      const [wi, wo] = dirs[1];
-      let prev: Vec3 | null = null;
-      let worst = 0;
-      for (let k = 0; k <= 200; k++) {
-        const long = 0.8 + (1.4 * k) / 200;
-        const fp: Footprint = { dUVdx: [0.8 / p.threadsPerUnitU, 0], dUVdy: [0, long / p.threadsPerUnitV] };
-        const e = evaluateFabricFiltered(p, { uv, wi, wo }, fp);
-        if (prev) worst = Math.max(worst, Math.max(...[0, 1, 2].map((c) => Math.abs(e[c] - prev![c]))) / Math.max(...e));
-        prev = e;
-      }
-      console.info(`${name}: largest step ${(100 * worst).toFixed(2)} %`);
-      expect(worst).toBeLessThan(0.01);
+      const { step, excess } = pathSteps(presets[name], (t) => [0.8, 0.8 + 1.4 * t]);
+      console.info(`${name}: largest step ${(100 * step).toFixed(2)} %, largest excess over the box average ${(100 * excess).toFixed(2)} %`);
+      expect(excess).toBeLessThan(0.01);
+    }
+  });
+
+  it("is continuous through the cell level's fade (CELL_LEVEL_START to CELL_LEVEL_END)", () => {
+    // Square boxes of 0.6 to 1.2 cells. Measured largest excess over the box average: denim
+    // 0.19 %, satin 0.51 %, red twill 0.38 %, plain 0.16 % (largest steps 0.29, 0.57, 0.40 and
+    // 0.17 %). A switch instead of the fade (CELL_LEVEL_START 0.995) fails it: denim 6.8 %.
+    for (const name of ['denim', 'satin5', 'redTwill', 'plain'] as const) {
+      const { step, excess } = pathSteps(presets[name], (t) => [0.6 + 0.6 * t, 0.6 + 0.6 * t]);
+      console.info(`${name} through the cell fade: largest step ${(100 * step).toFixed(2)} %, largest excess ${(100 * excess).toFixed(2)} %`);
+      expect(excess).toBeLessThan(0.01);
     }
   });
 });
