@@ -1173,11 +1173,17 @@ export function diffuseAcross(warpUp: boolean, along: number, m: number, h: numb
 /**
  * Mean of diffuseAcross over the uniform spread along the yarn [mA - hA, mA + hA], clipped to the
  * horizon the same way (at the mean across component) and integrated by 2-point Gauss-Legendre:
- * the crimp tilts normals along the yarn about as far as the yarn curvature does across it.
+ * the crimp tilts normals along the yarn about as far as the yarn curvature does across it. Where
+ * no normal at the mean across component sees both directions, other across components may: the
+ * along spread is then kept whole and each node's across clip finds what is seen (it returned 0
+ * there; against brute force over 400 random spreads and directions the RMS fell from 1.34 to
+ * 0.75 % of a typical diffuse value, the worst case from 21.6 to 6.6 %, docs/MODEL.md item 36).
+ * Dropping the along clip instead (7 normals, not 13) was 3 to 7 % faster but darkened grazing
+ * pixels where the crimp tilts the along nodes past the horizon (drape, plain, near: 588 pixels
+ * about 15/255 darker, RMSE +16 %).
  */
 export function diffuseSpread(warpUp: boolean, mA: number, hA: number, mX: number, hX: number, wi: readonly number[], wo: readonly number[], F0: number): number {
-  const range = clipToHorizon(warpUp, false, mX, mA, hA, wi, wo);
-  if (!range) return 0;
+  const range = clipToHorizon(warpUp, false, mX, mA, hA, wi, wo) ?? [mA - hA, mA + hA];
   const [t0, t1] = range;
   const c = 0.5 * (t0 + t1);
   const r = (0.5 * (t1 - t0)) / Math.sqrt(3);

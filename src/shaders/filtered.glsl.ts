@@ -782,11 +782,11 @@ float diffuseAcross(bool warpUp, float along, float m, float h, vec3 wi, vec3 wo
 
 float diffuseSpread(bool warpUp, float mA, float hA, float mX, float hX, vec3 wi, vec3 wo, float F0) {
   vec3 range = clipToHorizon(warpUp, false, mX, mA, hA, wi, wo);
+  range = range.z == 0.0 ? vec3(mA - hA, mA + hA, 1.0) : range;
   float c = 0.5 * (range.x + range.y);
   float r = 0.5 * (range.y - range.x) * 0.57735027;
   float share = hA > 0.0 ? (range.y - range.x) / hA : 2.0;
-  float v = 0.25 * (diffuseAcross(warpUp, c - r, mX, hX, wi, wo, F0) + diffuseAcross(warpUp, c + r, mX, hX, wi, wo, F0)) * share;
-  return range.z == 0.0 ? 0.0 : v;
+  return 0.25 * (diffuseAcross(warpUp, c - r, mX, hX, wi, wo, F0) + diffuseAcross(warpUp, c + r, mX, hX, wi, wo, F0)) * share;
 }
 
 float specularFiltered(bool warpUp, vec3 N, vec3 H, float hAlong, float hAcross, vec2 sigma2, vec3 wi, vec3 wo) {

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import {
   boxSawtooth, buildWeaveSat, evaluateFabric, evaluateFabricFiltered, evaluateFabricLod, evaluateFabricPrefilter,
   lodAlpha, prepareFabric, presets, warpCoverageInBox, fract, normalize, type FabricParams, type Footprint, type Vec3,
-  boxYarnBrightness, diffuseSpread, Fd_AshikhminShirley, noisePrefixTable, normalMass, NOISE_PERIOD, perturbedNormal, uniformLobe,
+  boxYarnBrightness, clipToHorizon, diffuseSpread, Fd_AshikhminShirley, noisePrefixTable, normalMass, NOISE_PERIOD, perturbedNormal, uniformLobe,
   yarnBrightness, yarnNoise, footprintSlice, footprintSlicing, SHEAR_SLICES, SHEAR_START,
   boundingBox, cellsSpanned, crimpOverRange, crimpSlope, footprintSliceBoxes, MAX_CELLS_SPANNED, sliceParts, yarnSpanShare,
 } from '../../src/model/index.ts';
@@ -529,6 +529,29 @@ describe('the lobe convolved with a uniform spread of normals', () => {
       expect(off).toBeGreaterThan(0);
       expect(off).toBeLessThanOrEqual(Math.min(0.1, h) + 1e-12);
     }
+  });
+  it('diffuseSpread keeps what the across spread sees where its mean across component sees nothing', () => {
+    // The along clip is taken at the mean across component; here no normal there sees wo, but the
+    // across spread's far side does. It returned 0 (the worst of 400 random spreads, 21.6 % of a
+    // typical diffuse value); with the whole along spread kept, 1.4 % under brute force.
+    const F0 = 0.04;
+    const wi = normalize([-0.341, 0.207, 0.917]);
+    const wo = normalize([-0.943, -0.215, 0.255]);
+    const [mA, hA, mX, hX] = [0.186, 0.106, 0.289, 0.5625];
+    expect(clipToHorizon(true, false, mX, mA, hA, wi, wo)).toBeNull();
+    let ref = 0;
+    const n = 300;
+    for (let a = 0; a < n; a++) {
+      for (let b = 0; b < n; b++) {
+        const N = perturbedNormal(mX + hX * ((2 * (b + 0.5)) / n - 1), mA + hA * ((2 * (a + 0.5)) / n - 1));
+        const NoL = N[0] * wi[0] + N[1] * wi[1] + N[2] * wi[2];
+        const NoV = N[0] * wo[0] + N[1] * wo[1] + N[2] * wo[2];
+        if (NoL > 0 && NoV > 0) ref += Fd_AshikhminShirley(F0, NoL, NoV) * NoL;
+      }
+    }
+    ref /= n * n;
+    expect(ref).toBeGreaterThan(0.05);
+    expect(Math.abs(diffuseSpread(true, mA, hA, mX, hX, wi, wo, F0) - ref) / ref).toBeLessThan(0.03);
   });
   it('diffuseSpread matches brute force at grazing views, where unclipped quadrature loses a quarter', () => {
     const F0 = 0.04;
