@@ -101,9 +101,11 @@ describe("the analytic mode's strip level (footprints long on one axis, short on
    * strip at a known point of their floats (plain weave: 32 % off; now 3.7 %).
    * Stated tolerances against the brute-force box average (relative, of the brightest channel):
    * the RMS over the cases below TOLERANCE_STRIPS_RMS; every case below TOLERANCE_STRIPS.
-   * Measured: RMS 1.6 % plain, 3.3 % red twill, 8.5 % denim, 8.9 % satin; worst 33.6 % (denim)
-   * and 27 % (satin), both at the third pair of directions, a highlight near the mirror direction
-   * whose narrow lobe the spread of normals summarises; all other cases within 15 %. (Relative to
+   * Measured: RMS 1.6 % plain, 3.3 % red twill, 3.2 % denim, 8.9 % satin; worst 27 % (satin) at
+   * the third pair of directions, a highlight near the mirror direction whose narrow lobe the
+   * spread of normals summarises; all other cases within 15 %. (Denim's worst was 33.6 %, RMS
+   * 8.5 %, until the diffuse spread stopped returning 0 where its along clip at the mean across
+   * component found nothing: docs/MODEL.md item 36.) (Relative to
    * the brightest channel: a darker cloth with the same highlight measures more. The denim's
    * indigo went from #1a3466, 31 %, to #263460; #1d2b50 would measure 43 %, see docs/MODEL.md.)
    */
