@@ -33,7 +33,7 @@ describe('weft bench speed options', () => {
     expect(options({ sizes: '640x360,1280x720' }).sizes).toEqual([{ width: 640, height: 360 }, { width: 1280, height: 720 }]);
     expect(options({ width: '800' }).sizes).toEqual([{ width: 800, height: 1024 }]);
     expect(options({ preset: 'red-twill', variants: 'analytic,standard' })).toMatchObject({ preset: 'redTwill', variants: ['analytic', 'standard'] });
-    expect(options({ scaling: true })).toMatchObject({ mode: 'scaling', frames: 30, resolutions: [256, 512, 1024, 2048], triangles: [10_000, 100_000, 1_000_000], threads: [10, 100, 1000] });
+    expect(options({ scaling: true })).toMatchObject({ mode: 'scaling', frames: 30, resolutions: [256, 512, 1024, 2048], triangles: [10_000, 100_000, 1_000_000], threads: [10, 100, 1000, 1400, 3000] });
     expect(options({ scaling: true, triangles: '10k,2.5k,1M', threads: '10,1000' })).toMatchObject({ triangles: [10_000, 2_500, 1_000_000], threads: [10, 1000] });
     expect(options({ exportGpu: 'x' })).toMatchObject({ mode: 'export', exportDir: 'x', sizes: [{ width: 480, height: 270 }] });
   });

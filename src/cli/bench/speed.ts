@@ -87,7 +87,9 @@ export const SPEED_FULL: Readonly<Profile> = Object.freeze<Profile>({
   sweeps: [...SWEEPS],
   resolutions: [256, 512, 1024, 2048],
   triangles: [10_000, 100_000, 1_000_000],
-  threads: [10, 100, 1000],
+  // The 10 to 1,000, and beyond: at the drape's 1024^2 pose the analytic mode peaks near
+  // 1,400 threads (docs/MODEL.md item 36), which 1,000 alone would miss.
+  threads: [10, 100, 1000, 1400, 3000],
   scalingVariants: ['standard', 'none', 'lod', 'analytic'],
 });
 
