@@ -532,6 +532,21 @@ describe('the lobe convolved with a uniform spread of normals', () => {
       expect(off).toBeLessThanOrEqual(Math.min(0.1, h) + 1e-12);
     }
   });
+  /** Brute-force mean of Fd (N.wi) over the spread, n x n midpoints, where N sees wi and wo. */
+  function diffuseBruteForce(warpUp: boolean, mA: number, hA: number, mX: number, hX: number, wi: Vec3, wo: Vec3, F0: number, n = 300): number {
+    let sum = 0;
+    for (let a = 0; a < n; a++) {
+      for (let b = 0; b < n; b++) {
+        const along = mA + hA * ((2 * (a + 0.5)) / n - 1);
+        const across = mX + hX * ((2 * (b + 0.5)) / n - 1);
+        const N = warpUp ? perturbedNormal(across, along) : perturbedNormal(along, across);
+        const NoL = N[0] * wi[0] + N[1] * wi[1] + N[2] * wi[2];
+        const NoV = N[0] * wo[0] + N[1] * wo[1] + N[2] * wo[2];
+        if (NoL > 0 && NoV > 0) sum += Fd_AshikhminShirley(F0, NoL, NoV) * NoL;
+      }
+    }
+    return sum / (n * n);
+  }
   it('diffuseSpread keeps what the across spread sees where its mean across component sees nothing', () => {
     // The along clip is taken at the mean across component; here no normal there sees wo, but the
     // across spread's far side does. It returned 0 (the worst of 400 random spreads, 21.6 % of a
@@ -541,17 +556,7 @@ describe('the lobe convolved with a uniform spread of normals', () => {
     const wo = normalize([-0.943, -0.215, 0.255]);
     const [mA, hA, mX, hX] = [0.186, 0.106, 0.289, 0.5625];
     expect(clipToHorizon(true, false, mX, mA, hA, wi, wo)).toBeNull();
-    let ref = 0;
-    const n = 300;
-    for (let a = 0; a < n; a++) {
-      for (let b = 0; b < n; b++) {
-        const N = perturbedNormal(mX + hX * ((2 * (b + 0.5)) / n - 1), mA + hA * ((2 * (a + 0.5)) / n - 1));
-        const NoL = N[0] * wi[0] + N[1] * wi[1] + N[2] * wi[2];
-        const NoV = N[0] * wo[0] + N[1] * wo[1] + N[2] * wo[2];
-        if (NoL > 0 && NoV > 0) ref += Fd_AshikhminShirley(F0, NoL, NoV) * NoL;
-      }
-    }
-    ref /= n * n;
+    const ref = diffuseBruteForce(true, mA, hA, mX, hX, wi, wo, F0);
     expect(ref).toBeGreaterThan(0.05);
     expect(Math.abs(diffuseSpread(true, mA, hA, mX, hX, wi, wo, F0) - ref) / ref).toBeLessThan(0.03);
   });
@@ -560,22 +565,10 @@ describe('the lobe convolved with a uniform spread of normals', () => {
     const wi = normalize([0.3, 0.6, 0.5]);
     for (const woz of [0.9, 0.2, 0.08]) {
       const q = Math.sqrt(1 - woz * woz);
-      const wo = [0, -q, woz];
+      const wo: Vec3 = [0, -q, woz];
       for (const warpUp of [true, false]) {
         const hA = 0.25, hX = 0.6;
-        let ref = 0;
-        const n = 300;
-        for (let a = 0; a < n; a++) {
-          for (let b = 0; b < n; b++) {
-            const along = hA * ((2 * (a + 0.5)) / n - 1);
-            const across = hX * ((2 * (b + 0.5)) / n - 1);
-            const N = warpUp ? perturbedNormal(across, along) : perturbedNormal(along, across);
-            const NoL = N[0] * wi[0] + N[1] * wi[1] + N[2] * wi[2];
-            const NoV = N[0] * wo[0] + N[1] * wo[1] + N[2] * wo[2];
-            if (NoL > 0 && NoV > 0) ref += Fd_AshikhminShirley(F0, NoL, NoV) * NoL;
-          }
-        }
-        ref /= n * n;
+        const ref = diffuseBruteForce(warpUp, 0, hA, 0, hX, wi, wo, F0);
         expect(Math.abs(diffuseSpread(warpUp, 0, hA, 0, hX, wi, wo, F0) - ref) / ref, `warp ${warpUp} wo.z ${woz}`).toBeLessThan(0.06);
       }
     }
