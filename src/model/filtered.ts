@@ -449,12 +449,15 @@ export interface FilteredLobe {
   hDiffuse: number;
   hAcross: number;
   /**
-   * Whether the lobe carries a share of the entry's diffuse (a symmetric mixture's ramp lobe does
-   * not: its flat lobe takes the whole diffuse). The shader keeps the diffuse lobes in a list of
-   * their own and shades only those.
+   * Whether the lobe carries the entry's diffuse: the first lobe of an entry does, the whole
+   * entry's (its flat part and its ramps as one spread, diffuseSlope and hDiffuse), and a ramp
+   * lobe after a flat one does not. The shader keeps the diffuse lobes in a list of their own and
+   * shades only those.
    */
   diffuse: boolean;
-  /** Diffuse colour times the entry's weight and the lobe's share of the diffuse. */
+  /** The diffuse's mean slope: the entry's flat part and ramps together. */
+  diffuseSlope: [number, number];
+  /** Diffuse colour times the entry's weight (on the lobe that carries it, else 0). */
   kd: Vec3;
   /** Specular colour times the weight, the lobe's share and the occlusion. */
   ks: Vec3;
@@ -464,34 +467,40 @@ export interface FilteredLobe {
  * An entry's lobes: its flat part (share 1 - rampShare) and its crimp ramps (rampShare, their
  * normals tilted by rampSlope along the yarn). The specular is shaded apart for each (the
  * highlight is where the mixture matters: one spread of the two's variance made a satin's sheen
- * 50-77 % too bright); the diffuse, smooth in the normal, takes a symmetric mixture's overall
- * spread once, on the first lobe (one mean), and an asymmetric one's per lobe.
+ * 50-77 % too bright); the diffuse, smooth in the normal, is the mixture's once, on the first
+ * lobe: its mean slope (shifted along the yarn by rampShare x rampSlope) and its variance (the
+ * parts' variances and the spread of their means, r (1 - r) rampSlope^2). Where the ramps are
+ * symmetric (rampSlope 0) that is the parts' mixed variance, as before; where they tilt one way it
+ * makes one diffuse lobe of two, which on SwiftShader took about a tenth off the analytic pixel
+ * where it holds most lobes (docs/MODEL.md item 37).
  */
 export function entryLobes(y: FilteredYarn): FilteredLobe[] {
   const out: FilteredLobe[] = [];
   if (!(y.weight > 0)) return out;
   const r = y.rampShare;
-  const symmetric = y.rampSlope === 0;
-  const hMix = Math.sqrt(3 * ((1 - r) * y.varAlong + r * y.varRamp));
+  const m = y.rampSlope;
+  const hDiffuse = Math.sqrt(3 * ((1 - r) * y.varAlong + r * y.varRamp + r * (1 - r) * m * m));
+  const shift = r * m;
+  const diffuseSlope: [number, number] = y.warpUp ? [y.slope[0], y.slope[1] + shift] : [y.slope[0] + shift, y.slope[1]];
   const hAcross = Math.sqrt(3 * y.varAcross);
   const scale = (c: Vec3, k: number): Vec3 => [c[0] * k, c[1] * k, c[2] * k];
   if (r < 1) {
     const hAlong = Math.sqrt(3 * y.varAlong);
     out.push({
-      warpUp: y.warpUp, slope: y.slope, N: y.N, hAlong, hDiffuse: symmetric ? hMix : hAlong, hAcross,
-      diffuse: true,
-      kd: scale(y.kd, y.weight * (symmetric ? 1 : 1 - r)),
+      warpUp: y.warpUp, slope: y.slope, N: y.N, hAlong, hDiffuse, hAcross,
+      diffuse: true, diffuseSlope,
+      kd: scale(y.kd, y.weight),
       ks: scale(y.ks, y.weight * (1 - r) * y.occlusion),
     });
   }
   if (r > 0) {
     // The ramps' normals: the along component shifted by rampSlope.
-    const slope: [number, number] = y.warpUp ? [y.slope[0], y.slope[1] + y.rampSlope] : [y.slope[0] + y.rampSlope, y.slope[1]];
+    const slope: [number, number] = y.warpUp ? [y.slope[0], y.slope[1] + m] : [y.slope[0] + m, y.slope[1]];
     const hAlong = Math.sqrt(3 * y.varRamp);
     out.push({
-      warpUp: y.warpUp, slope, N: perturbedNormal(slope[0], slope[1]), hAlong, hDiffuse: symmetric ? hMix : hAlong, hAcross,
-      diffuse: !symmetric || r >= 1,
-      kd: scale(y.kd, y.weight * (symmetric ? (r < 1 ? 0 : 1) : r)),
+      warpUp: y.warpUp, slope, N: perturbedNormal(slope[0], slope[1]), hAlong, hDiffuse, hAcross,
+      diffuse: r >= 1, diffuseSlope,
+      kd: scale(y.kd, r >= 1 ? y.weight : 0),
       ks: scale(y.ks, y.weight * r * y.occlusion),
     });
   }
@@ -1237,7 +1246,7 @@ export function shadeLobe(
   l: FilteredLobe, H: Vec3, sigma2: readonly [number, number], specScale: number, F0: number, wi: readonly number[], wo: readonly number[],
 ): Vec3 {
   const spec = specularFiltered(l.warpUp, l.N, H, l.hAlong, l.hAcross, sigma2, wi, wo) * specScale;
-  const diff = l.diffuse ? diffuseFiltered(l.warpUp, l.slope, l.hDiffuse, l.hAcross, wi, wo, F0) : 0;
+  const diff = l.diffuse ? diffuseFiltered(l.warpUp, l.diffuseSlope, l.hDiffuse, l.hAcross, wi, wo, F0) : 0;
   return [l.kd[0] * diff + l.ks[0] * spec, l.kd[1] * diff + l.ks[1] * spec, l.kd[2] * diff + l.ks[2] * spec];
 }
 

@@ -267,7 +267,7 @@ struct FilteredPixel {
 // specular and the diffuse ones apart: the light loops then run one specular or one diffuse per
 // iteration, as many iterations as the quad's busiest pixel has lobes (a CPU rasteriser runs a
 // loop while any of its lanes needs it, but every statement of a branch whatever its lanes
-// decide), and a symmetric crimp mixture's second lobe, which has no diffuse, costs no diffuse.
+// decide), and an entry's ramp lobe, which has no diffuse of its own (entryLobes), costs no diffuse.
 FilteredPixel filteredPx;
 
 void pushLobe(bool warpUp, vec3 N, float hAlong, float hAcross, float weight) {
@@ -303,15 +303,16 @@ void takeEntry(FilteredYarn y) {
     filteredPx.meanKd += b * (y.warpUp ? filteredPx.warpKd : filteredPx.weftKd);
     filteredPx.meanKs += b * (y.warpUp ? filteredPx.warpKs : filteredPx.weftKs);
     filteredPx.meanOcclusion += y.weight * y.occlusion;
-    bool symmetric = y.rampSlope == 0.0;
     float hFlat = sqrt(3.0 * y.varAlong);
     float hRamp = sqrt(3.0 * y.varRamp);
-    float hMix = sqrt(3.0 * ((1.0 - r) * y.varAlong + r * y.varRamp));
     float hAcross = sqrt(3.0 * y.varAcross);
     if (r < 1.0) pushLobe(y.warpUp, y.N, hFlat, hAcross, b * (1.0 - r) * y.occlusion);
     if (r > 0.0) pushLobe(y.warpUp, rampN, hRamp, hAcross, b * r * y.occlusion);
-    if (symmetric || r < 1.0) pushDiffuse(y.warpUp, y.slope, symmetric ? hMix : hFlat, hAcross, b * (symmetric ? 1.0 : 1.0 - r));
-    if (!symmetric && r > 0.0) pushDiffuse(y.warpUp, rs, hRamp, hAcross, b * r);
+    // One diffuse for the flat part and the ramps: their mixture's mean slope and spread.
+    float m = y.rampSlope;
+    float hDiffuse = sqrt(3.0 * ((1.0 - r) * y.varAlong + r * y.varRamp + r * (1.0 - r) * m * m));
+    vec2 ds = y.warpUp ? vec2(y.slope.x, y.slope.y + r * m) : vec2(y.slope.x + r * m, y.slope.y);
+    pushDiffuse(y.warpUp, ds, hDiffuse, hAcross, b);
   }
 }
 

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import {
   boxSawtooth, buildWeaveSat, evaluateFabric, evaluateFabricFiltered, evaluateFabricLod, evaluateFabricPrefilter,
   lodAlpha, prepareFabric, presets, warpCoverageInBox, fract, normalize, type FabricParams, type Footprint, type Vec3,
-  boxYarnBrightness, clipToHorizon, diffuseSpread, Fd_AshikhminShirley, noisePrefixTable, normalMass, NOISE_PERIOD, perturbedNormal, uniformLobe,
+  boxYarnBrightness, clipToHorizon, diffuseFiltered, diffuseSpread, entryLobes, Fd_AshikhminShirley, noisePrefixTable, normalMass, NOISE_PERIOD, perturbedNormal, uniformLobe,
   yarnBrightness, yarnNoise, footprintSlice, footprintSlicing, SHEAR_SLICES, SHEAR_START,
   boundingBox, cellsSpanned, crimpOverRange, crimpSlope, footprintSliceBoxes, MAX_CELLS_SPANNED, sliceParts, yarnSpanShare,
 } from '../../src/model/index.ts';
@@ -572,5 +572,49 @@ describe('the lobe convolved with a uniform spread of normals', () => {
         expect(Math.abs(diffuseSpread(warpUp, 0, hA, 0, hX, wi, wo, F0) - ref) / ref, `warp ${warpUp} wo.z ${woz}`).toBeLessThan(0.06);
       }
     }
+  });
+  it("an entry's one diffuse lobe, its flat part and its ramps together, stays close to their brute-force mixture", () => {
+    // entryLobes shades the diffuse of an entry's flat part and its ramps (tilted one way along the
+    // yarn, rampSlope) as one spread: their mixture's mean and variance (docs/MODEL.md item 37).
+    // 200 random entries and directions above the horizon, errors as a share of a typical diffuse
+    // value (0.3): one lobe RMS 0.62 %, worst 2.8 %; the two parts shaded apart, as before, 0.46 %
+    // and 3.2 %. Leaving out the spread of the parts' means, r (1 - r) m^2, gives 1.61 % and 8.8 %;
+    // not shifting the mean, 8.3 % and 39 %: both fail here.
+    let seed = 1234567;
+    const rnd = (): number => { seed = (seed * 1103515245 + 12345) % 2147483648; return seed / 2147483648; };
+    const dir = (): Vec3 => {
+      const ct = 0.05 + 0.95 * rnd(), st = Math.sqrt(1 - ct * ct), ph = 2 * Math.PI * rnd();
+      return [st * Math.cos(ph), st * Math.sin(ph), ct];
+    };
+    const F0 = 0.04;
+    let sq = 0, worst = 0;
+    const n = 200;
+    for (let k = 0; k < n; k++) {
+      const warpUp = rnd() < 0.5;
+      const r = 0.05 + 0.9 * rnd();
+      const m = (rnd() < 0.5 ? -1 : 1) * (0.05 + 0.4 * rnd());
+      const varAlong = (0.3 * rnd()) ** 2 / 3;
+      const varRamp = varAlong + (0.45 * rnd()) ** 2 / 12;
+      const varAcross = (0.6 * rnd()) ** 2 / 3;
+      const mX = 0.3 * (2 * rnd() - 1), mA = 0.1 * (2 * rnd() - 1);
+      const slope: [number, number] = warpUp ? [mX, mA] : [mA, mX];
+      const wi = dir(), wo = dir();
+      const hX = Math.sqrt(3 * varAcross);
+      const ref = (1 - r) * diffuseBruteForce(warpUp, mA, Math.sqrt(3 * varAlong), mX, hX, wi, wo, F0, 120)
+        + r * diffuseBruteForce(warpUp, mA + m, Math.sqrt(3 * varRamp), mX, hX, wi, wo, F0, 120);
+      const lobes = entryLobes({
+        weight: 1, warpUp, slope, varAlong, varAcross, rampShare: r, varRamp, rampSlope: m,
+        N: perturbedNormal(slope[0], slope[1]), kd: [1, 1, 1], ks: [0, 0, 0], occlusion: 1,
+      }).filter((l) => l.diffuse);
+      expect(lobes.length).toBe(1);
+      const l = lobes[0]!;
+      const e = (l.kd[0] * diffuseFiltered(l.warpUp, l.diffuseSlope, l.hDiffuse, l.hAcross, wi, wo, F0) - ref) / 0.3;
+      sq += e * e;
+      worst = Math.max(worst, Math.abs(e));
+    }
+    const rms = Math.sqrt(sq / n);
+    console.log(`one diffuse lobe an entry against the brute-force mixture: rms ${(100 * rms).toFixed(2)} %, worst ${(100 * worst).toFixed(1)} %`);
+    expect(rms).toBeLessThan(0.01);
+    expect(worst).toBeLessThan(0.06);
   });
 });
