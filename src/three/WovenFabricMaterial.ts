@@ -664,6 +664,12 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
   override copy(source: WovenFabricMaterial): this {
     super.copy(source);
     if (source.isWovenFabricMaterial && this.fabricUniforms) {
+      // MeshStandardMaterial.copy resets the defines to its own: without the fabric's (USE_UV
+      // among them: it declares the vUv that the fabric reads) a clone's shader would read an
+      // undeclared vUv.
+      this.defines = { ...source.defines };
+      this.fabricUniforms.fabricShadeJitter.value.copy(source.fabricUniforms.fabricShadeJitter.value);
+      this._asyncBake = source._asyncBake;
       this.setFabric(source.fabric);
       this.aaMode = source.aaMode;
       this.debugView = source.debugView;

@@ -126,6 +126,25 @@ describe('WovenFabricMaterial in Node', () => {
     b.dispose();
   });
 
+  it("clones with its defines and its shading jitter (MeshStandardMaterial.copy resets the defines to its own)", () => {
+    const a = new WovenFabricMaterial({ fabric: presets.denim, aaMode: 'analytic', footprintSlices: 2 });
+    a.setShadingJitter(4, 3, [0.25, 0.75]);
+    const b = a.clone();
+    // USE_UV declares vUv, which the fabric's shader reads; a clone had lost it.
+    expect(b.defines).toEqual(a.defines);
+    expect(b.defines!.USE_UV).toBe('');
+    expect(b.defines!.WEFT_SHADE_JITTER).toBe('');
+    const jitter = (m: WovenFabricMaterial): number[] =>
+      (m as unknown as { fabricUniforms: { fabricShadeJitter: { value: { toArray(): number[] } } } }).fabricUniforms.fabricShadeJitter.value.toArray();
+    expect(jitter(b)).toEqual([0.25, 3, 0.25, 0.75]);
+    expect(b.customProgramCacheKey()).toBe(a.customProgramCacheKey());
+    b.setShadingJitter(0);
+    expect(b.defines!.WEFT_SHADE_JITTER).toBeUndefined();
+    expect(a.defines!.WEFT_SHADE_JITTER).toBe(''); // the clone's defines are its own
+    a.dispose();
+    b.dispose();
+  });
+
   it('slices sheared footprints 4 ways by default; footprintSlices is a define, validated and cloned', () => {
     const m = new WovenFabricMaterial({ fabric: presets.denim, aaMode: 'analytic' });
     expect(m.footprintSlices).toBe(4);
