@@ -471,7 +471,7 @@ export interface FilteredLobe {
  * lobe: its mean slope (shifted along the yarn by rampShare x rampSlope) and its variance (the
  * parts' variances and the spread of their means, r (1 - r) rampSlope^2). Where the ramps are
  * symmetric (rampSlope 0) that is the parts' mixed variance, as before; where they tilt one way it
- * makes one diffuse lobe of two, which on SwiftShader took about a tenth off the analytic pixel
+ * makes one diffuse lobe of two, which on SwiftShader took about 7 % off the analytic pixel
  * where it holds most lobes (docs/MODEL.md item 37).
  */
 export function entryLobes(y: FilteredYarn): FilteredLobe[] {
