@@ -6,6 +6,7 @@ import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { buildGpuExport, EXPORT_LIMIT_BYTES, manifestProblems, type GpuManifest } from '../../src/cli/bench/gpu-export.ts';
 import { isSpeedArgsError, validateSpeedOptions } from '../../src/cli/bench/speed-args.ts';
+import { threadFlatness } from '../../src/cli/bench/speed-report.ts';
 import { quantile, runSpeedBench, SPEED_QUICK, SPEED_VARIANTS, variantStats, type ScalingReport, type SpeedBenchOptions, type SpeedReport } from '../../src/cli/bench/speed.ts';
 import { GPU_BROWSER_FLAGS } from '../../src/cli/chromium.ts';
 import { main, type CliIo } from '../../src/cli/main.ts';
@@ -85,6 +86,18 @@ describe('speed statistics', () => {
     expect(s.map((v) => v.ratio_to_lambert)).toEqual([1, 2, 3]);
     expect(s[1]!.raw_ms).toEqual([2, 2, 4]);
     expect(variantStats(['analytic'], [[1]])[0]!.ratio_to_standard).toBeNull();
+  });
+
+  it('measures the flatness of the thread sweep by medians and, robust to a host that drifts, by ratios to Standard at each point', () => {
+    const point = (value: number, standard: number, analytic: number) => ({ value, variants: variantStats(['standard', 'analytic'], [[standard], [analytic]]) });
+    // The second point's host ran at half speed: analytic is 3 times Standard at both.
+    const sweeps = [{ sweep: 'threads', points: [point(10, 100, 300), point(1000, 200, 600)] }] as unknown as ScalingReport['sweeps'];
+    expect(threadFlatness({ sweeps }, 'analytic')).toBeCloseTo(2, 12);
+    expect(threadFlatness({ sweeps }, 'analytic', 'standard')).toBeCloseTo(1, 12);
+    const peaked = [{ sweep: 'threads', points: [point(10, 100, 300), point(700, 100, 500), point(1000, 200, 600)] }] as unknown as ScalingReport['sweeps'];
+    expect(threadFlatness({ sweeps: peaked }, 'analytic', 'standard')).toBeCloseTo(5 / 3, 12);
+    expect(threadFlatness({ sweeps: [] }, 'analytic')).toBeNull();
+    expect(threadFlatness({ sweeps }, 'analytic', 'baked')).toBeNull();
   });
 });
 
@@ -217,6 +230,7 @@ describe('weft bench speed --scaling and --export-gpu, end to end', () => {
     for (const p of r.sweeps[0]!.points) expect(p.variants.map((v) => v.name)).toEqual(['standard', 'analytic']);
     for (const f of ['speed-scaling.json', 'speed-scaling.md', 'speed-scaling.svg']) expect(existsSync(join(out, f)), f).toBe(true);
     expect(readFileSync(join(out, 'speed-scaling.md'), 'utf8')).toMatch(/`analytic` across the thread sweep/);
+    expect(readFileSync(join(out, 'speed-scaling.md'), 'utf8')).toMatch(/As times `standard` at the same point .*slowest \/ fastest = [0-9.]+\./);
   }, 300_000);
 
   it('exports the compiled GLSL ES 3.00 of every variant with its uniforms, textures and geometry', async () => {

@@ -166,11 +166,22 @@ function statsOf(variants: VariantStats[], name: SpeedVariant): VariantStats | u
   return variants.find((v) => v.name === name);
 }
 
-/** How much `analytic`'s median changes across the thread sweep (max / min): MEASURE wants it flat. */
-function flatness(r: ScalingReport, name: SpeedVariant): number | null {
+/**
+ * How much a variant's median changes across the thread sweep (max / min): MEASURE wants it flat.
+ * With `over`, each point's median is first divided by that variant's at the same point: the
+ * variants of a point are timed in the same rounds, so a host whose speed drifts between points
+ * (a shared CPU) moves both alike.
+ */
+export function threadFlatness(r: Pick<ScalingReport, 'sweeps'>, name: SpeedVariant, over?: SpeedVariant): number | null {
   const sweep = r.sweeps.find((s) => s.sweep === 'threads');
-  const ms = sweep?.points.map((p) => statsOf(p.variants, name)?.median_ms).filter((x): x is number => x !== undefined && x > 0) ?? [];
-  return ms.length >= 2 ? Math.max(...ms) / Math.min(...ms) : null;
+  const values =
+    sweep?.points.map((p) => {
+      const ms = statsOf(p.variants, name)?.median_ms;
+      const base = over === undefined ? 1 : statsOf(p.variants, over)?.median_ms;
+      return ms !== undefined && base !== undefined && base > 0 ? ms / base : undefined;
+    }) ?? [];
+  const ok = values.filter((x): x is number => x !== undefined && x > 0);
+  return ok.length >= 2 && ok.length === values.length ? Math.max(...ok) / Math.min(...ok) : null;
 }
 
 export function scalingMarkdown(r: ScalingReport): string {
@@ -194,8 +205,16 @@ export function scalingMarkdown(r: ScalingReport): string {
     }
     L.push('');
   }
-  const flat = flatness(r, 'analytic');
+  const flat = threadFlatness(r, 'analytic');
   if (flat !== null) L.push(`\`analytic\` across the thread sweep: slowest / fastest median = ${flat.toFixed(2)} (flat is 1).`, '');
+  const relative = threadFlatness(r, 'analytic', 'standard');
+  if (relative !== null) {
+    const ratios = r.sweeps.find((s) => s.sweep === 'threads')!.points.map((p) => (statsOf(p.variants, 'analytic')!.median_ms / statsOf(p.variants, 'standard')!.median_ms).toFixed(2));
+    L.push(
+      `As times \`standard\` at the same point (timed in the same rounds, so a host whose speed drifts between points moves both alike): ${ratios.join(', ')}; slowest / fastest = ${relative.toFixed(2)}.`,
+      '',
+    );
+  }
   L.push('![ms against each swept quantity](speed-scaling.svg)', '');
   return L.join('\n');
 }
