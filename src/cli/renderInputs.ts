@@ -8,9 +8,9 @@
  * prefix, which args.ts adds.
  */
 import { existsSync, readFileSync, statSync } from 'node:fs';
-import { resolve } from 'node:path';
+import { dirname, resolve } from 'node:path';
 import type { UvBounds, WashMap } from '../model/wash.ts';
-import { GarmentError, loadGarment } from '../three/garment.ts';
+import { embedGltfBuffers, GarmentError, loadGarment, type GltfFileReader } from '../three/garment.ts';
 import { sceneWashLayout } from '../three/garmentScene.ts';
 import type { AnySceneName } from '../three/scenes/index.ts';
 import type { FabricRenderParams, WashMapJson } from './page/api.ts';
@@ -94,6 +94,11 @@ export function checkRenderInputs(raw: RawRenderInputs, cwd: string): InputsResu
   return { ok: true, inputs };
 }
 
+/** The CLI's reader of the files a .gltf names: relative to the .gltf's folder (fs's errors name the path). */
+function besideFile(path: string): GltfFileReader {
+  return (name) => readFileSync(resolve(dirname(path), name));
+}
+
 /**
  * Reads the garment (which must load, with uvs) and the wash map (which must be a PNG or JPEG
  * whose aspect matches the garment's uv range, or the scene's) of `inputs`.
@@ -111,6 +116,7 @@ export async function loadRenderInputs(inputs: RenderInputs, scene: AnySceneName
       return fail(`cannot read garment file "${file}": ${message(e)}`);
     }
     try {
+      data = embedGltfBuffers(data, file, besideFile(path));
       const garment = await loadGarment(data, file);
       garment.geometry.dispose();
       loaded.garment = { ...inputs.garment, data, uvBounds: garment.uvBounds };

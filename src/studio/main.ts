@@ -21,7 +21,7 @@ import {
 import { scaleWash, washFromPixels, washImageFormat, type WashPixels } from '../model/washImage.ts';
 import { aaModes, debugViews, WovenFabricMaterial, type AaMode, type DebugView, type FootprintSlices } from '../three/WovenFabricMaterial.ts';
 import { buildScene, clothSide, distances, garmentScenes, sceneNames, type AnySceneName, type Distance, type FabricScene } from '../three/scenes/index.ts';
-import { loadGarment } from '../three/garment.ts';
+import { embedGltfBuffers, loadGarment } from '../three/garment.ts';
 import { buildGarmentScene, sceneWashLayout, washSizeFor, type WashLayout } from '../three/garmentScene.ts';
 import { createWashTexture } from '../three/washTexture.ts';
 
@@ -297,11 +297,19 @@ function changeScene(scene: StudioScene): boolean {
   return true;
 }
 
-/** Loads a garment file and shows it; when it cannot be used, the previous garment and scene stay. */
-async function openGarment(file: File) {
+/**
+ * Loads a garment file and shows it; when it cannot be used, the previous garment and scene stay.
+ * A .gltf may come with the files its buffers name (chosen together with it): they are looked
+ * up by name, the last part of the uri.
+ */
+async function openGarment(files: File[]) {
   const previous = garment;
+  const file = files.find((f) => /\.(glb|gltf|obj)$/i.test(f.name)) ?? files[0]!;
   try {
-    const loaded = await loadGarment(new Uint8Array(await file.arrayBuffer()), file.name);
+    const others = new Map<string, Uint8Array>();
+    for (const f of files) if (f !== file) others.set(f.name, new Uint8Array(await f.arrayBuffer()));
+    const data = embedGltfBuffers(new Uint8Array(await file.arrayBuffer()), file.name, (name) => others.get(name.split('/').pop()!));
+    const loaded = await loadGarment(data, file.name);
     garment = { name: file.name, geometry: loaded.geometry, uvBounds: loaded.uvBounds };
     const select = $<HTMLSelectElement>('scene');
     let option = select.querySelector<HTMLOptionElement>('option[value="garment"]');
@@ -352,9 +360,9 @@ $<HTMLSelectElement>('preset').addEventListener('change', (e) => {
 $<HTMLSelectElement>('scene').addEventListener('change', (e) => changeScene((e.target as HTMLSelectElement).value as StudioScene));
 $<HTMLInputElement>('garment-file').addEventListener('change', (e) => {
   const input = e.target as HTMLInputElement;
-  const file = input.files?.[0];
+  const files = [...(input.files ?? [])];
   input.value = ''; // the same file can be chosen again
-  if (file) void openGarment(file);
+  if (files.length > 0) void openGarment(files);
 });
 $<HTMLSelectElement>('wash-mode').addEventListener('change', (e) => setWash({ mode: (e.target as HTMLSelectElement).value as WashMode }));
 $<HTMLInputElement>('wash-seed').addEventListener('change', (e) => {

@@ -134,6 +134,62 @@ function embeddedBuffers(fileName: string): (parser: GLTFParser) => GLTFLoaderPl
   };
 }
 
+/**
+ * Reads a file that a .gltf names (its uri, percent-escapes decoded): its bytes, or undefined
+ * when there is no such file; it may throw an Error whose message says why it could not read one.
+ */
+export type GltfFileReader = (name: string) => Uint8Array | undefined;
+
+/**
+ * A .gltf whose buffers are files beside it (the usual export of Blender and others) with those
+ * files' bytes, from `read`, embedded as base64 data: URIs, so that it loads like a self-contained
+ * one. A URL with a scheme, a file that `read` lacks or cannot read, or one shorter than the
+ * buffer's byteLength throws a GarmentError naming the buffer and the file. Anything else (GLB,
+ * OBJ, a .gltf already self-contained, one that does not parse) comes back unchanged, for
+ * loadGarment to judge. Images are left alone: the garment's textures are never read.
+ */
+export function embedGltfBuffers<T extends GarmentData>(data: T, fileName: string, read: GltfFileReader): T | Uint8Array {
+  let format: GarmentFormat;
+  try {
+    format = detectGarmentFormat(data, fileName);
+  } catch {
+    return data;
+  }
+  if (format !== 'gltf') return data;
+  let json: { buffers?: Array<{ uri?: unknown; byteLength?: unknown }> };
+  try {
+    json = JSON.parse(asText(data)!) as typeof json;
+  } catch {
+    return data;
+  }
+  let changed = false;
+  (Array.isArray(json.buffers) ? json.buffers : []).forEach((buffer, k) => {
+    const uri = buffer?.uri;
+    if (typeof uri !== 'string' || uri.startsWith('data:')) return;
+    if (/^[a-z][a-z0-9+.-]*:/i.test(uri)) throw new GarmentError(`${fileName}: buffer ${k} is a URL ("${uri}"); only files beside the .gltf, or data: URIs, can be read`);
+    let name: string;
+    try {
+      name = decodeURIComponent(uri);
+    } catch {
+      throw new GarmentError(`${fileName}: buffer ${k}'s file name "${uri}" is not a valid URI`);
+    }
+    let bytes: Uint8Array | undefined;
+    try {
+      bytes = read(name);
+    } catch (e) {
+      throw new GarmentError(`${fileName}: cannot read buffer ${k}'s file "${uri}": ${e instanceof Error ? e.message : String(e)}`);
+    }
+    if (!bytes) throw new GarmentError(`${fileName}: buffer ${k}'s file "${name}" is missing; open it together with the .gltf`);
+    const need = buffer.byteLength;
+    if (typeof need === 'number' && bytes.length < need) throw new GarmentError(`${fileName}: buffer ${k}'s file "${uri}" has ${bytes.length} bytes, the glTF says ${need}`);
+    let binary = '';
+    for (let i = 0; i < bytes.length; i += 0x8000) binary += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+    buffer.uri = `data:application/octet-stream;base64,${btoa(binary)}`;
+    changed = true;
+  });
+  return changed ? new TextEncoder().encode(JSON.stringify(json)) : data;
+}
+
 async function parseGltf(data: GarmentData, format: 'glb' | 'gltf', fileName: string): Promise<THREE.Object3D> {
   const loader = new GLTFLoader().register(skipTextures).register(embeddedBuffers(fileName));
   let input: ArrayBuffer | string;

@@ -7,6 +7,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { main, type CliIo } from '../../src/cli/main.ts';
 import { decodePng, imageStats, type RgbaImage } from '../../src/cli/image.ts';
 import { encodeWashPng } from '../../src/cli/washFile.ts';
+import { gltfQuad } from '../helpers/gltf.ts';
 
 let dir: string;
 const QUAD = ['o quad', 'v -0.5 0 0', 'v 0.5 0 0', 'v 0.5 1 0', 'v -0.5 1 0', 'vt 0 0', 'vt 1 0', 'vt 1 1', 'vt 0 1', 'f 1/1 2/2 3/3', 'f 1/1 3/3 4/4'].join('\n');
@@ -17,6 +18,14 @@ beforeAll(() => {
   writeFileSync(join(dir, 'nouv.obj'), QUAD.split('\n').filter((l) => !l.startsWith('vt')).join('\n').replace(/\/\d/g, ''));
   const data = Float32Array.from({ length: 16 * 16 }, (_, i) => (i % 16) / 15);
   writeFileSync(join(dir, 'ramp.png'), encodeWashPng({ width: 16, height: 16, data, bounds: { uMin: 0, uMax: 1, vMin: 0, vMax: 1 } }));
+  // A .gltf with its buffer in a file beside it (the name percent-escaped), as Blender exports one.
+  const { json, bin } = gltfQuad({ uri: 'quad%20data.bin' });
+  writeFileSync(join(dir, 'quad.gltf'), JSON.stringify(json));
+  writeFileSync(join(dir, 'quad data.bin'), bin);
+  writeFileSync(join(dir, 'missing.gltf'), JSON.stringify(gltfQuad({ uri: 'gone.bin' }).json));
+  writeFileSync(join(dir, 'url.gltf'), JSON.stringify(gltfQuad({ uri: 'https://example.com/quad.bin' }).json));
+  writeFileSync(join(dir, 'short.gltf'), JSON.stringify(gltfQuad({ uri: 'short.bin' }).json));
+  writeFileSync(join(dir, 'short.bin'), bin.slice(0, 40));
 });
 
 async function weft(...argv: string[]): Promise<{ code: number; stderr: string; rendered: boolean }> {
@@ -53,6 +62,26 @@ function fabricLuma(img: RgbaImage): { luma: number; share: number } {
 }
 
 describe('weft render --wash / --garment', () => {
+  it('reads a .gltf whose buffers are files beside it, and names the buffer and the file when one cannot be read', async () => {
+    expect(await weft('--garment', join(dir, 'quad.gltf'))).toEqual({ code: 0, rendered: true, stderr: '' });
+    const file = (name: string) => join(dir, name);
+    expect(await weft('--garment', file('missing.gltf'))).toEqual({
+      code: 2,
+      rendered: false,
+      stderr: `weft render: bad garment: ${file('missing.gltf')}: cannot read buffer 0's file "gone.bin": ENOENT: no such file or directory, open '${file('gone.bin')}'\n`,
+    });
+    expect(await weft('--garment', file('url.gltf'))).toEqual({
+      code: 2,
+      rendered: false,
+      stderr: `weft render: bad garment: ${file('url.gltf')}: buffer 0 is a URL ("https://example.com/quad.bin"); only files beside the .gltf, or data: URIs, can be read\n`,
+    });
+    expect(await weft('--garment', file('short.gltf'))).toEqual({
+      code: 2,
+      rendered: false,
+      stderr: `weft render: bad garment: ${file('short.gltf')}: buffer 0's file "short.bin" has 40 bytes, the glTF says 92\n`,
+    });
+  });
+
   it('exits 2 with one line for a bad wash map or a garment without uvs, before starting a browser', async () => {
     const bad = await weft('--scene', 'jeans', '--wash', join(dir, 'text.png'));
     expect(bad).toEqual({ code: 2, rendered: false, stderr: 'weft render: bad wash map: text.png is not a PNG or JPEG image: it starts with 6e 6f 74 20 61 20 70 69 "not a pi"\n' });

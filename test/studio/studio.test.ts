@@ -8,6 +8,7 @@ import { decodePng, imageStats } from '../../src/cli/image.ts';
 import { assertParams, BAKED_CHANNELS, bakeLevel0, numberParamKeys, colorParamKeys } from '../../src/model/index.ts';
 import { encodeWashPng } from '../../src/cli/washFile.ts';
 import { jeansRegions } from '../../src/three/scenes/index.ts';
+import { gltfQuad } from '../helpers/gltf.ts';
 
 describe('studio', () => {
   let harness: Harness;
@@ -140,8 +141,18 @@ describe('studio', () => {
     await page.setInputFiles('#garment-file', { name: 'flat.obj', mimeType: 'text/plain', buffer: Buffer.from(flat) });
     await expect.poll(() => page.textContent('#status')).toBe('flat.obj has no texture coordinates (vt); Weft needs uvs along the warp');
     expect(await studio()).toMatchObject({ scene: 'garment', garment: 'quad.obj' });
+    // A .gltf whose buffer is a file beside it: alone it is refused, naming the file; chosen
+    // together with its .bin it loads.
+    const { json, bin } = gltfQuad({ uri: 'quad%20data.bin' });
+    const gltf = { name: 'quad.gltf', mimeType: 'model/gltf+json', buffer: Buffer.from(JSON.stringify(json)) };
+    await page.setInputFiles('#garment-file', gltf);
+    await expect.poll(() => page.textContent('#status')).toBe('quad.gltf: buffer 0\'s file "quad data.bin" is missing; open it together with the .gltf');
+    expect(await studio()).toMatchObject({ scene: 'garment', garment: 'quad.obj' });
+    await page.setInputFiles('#garment-file', [{ name: 'quad data.bin', mimeType: 'application/octet-stream', buffer: Buffer.from(bin) }, gltf]);
+    await expect.poll(studio).toMatchObject({ scene: 'garment', garment: 'quad.gltf' });
+    expect(await page.textContent('#scene option[value=garment]')).toBe('garment: quad.gltf');
     await page.selectOption('#scene', 'drape');
-    await expect.poll(studio).toMatchObject({ scene: 'drape', garment: 'quad.obj' });
+    await expect.poll(studio).toMatchObject({ scene: 'drape', garment: 'quad.gltf' });
     expect(errors).toEqual([]);
   }, 300000);
 

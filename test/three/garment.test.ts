@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import * as THREE from 'three';
-import { detectGarmentFormat, GarmentError, loadGarment, uvBounds, type Garment } from '../../src/three/garment.ts';
+import { detectGarmentFormat, embedGltfBuffers, GarmentError, loadGarment, uvBounds, type Garment } from '../../src/three/garment.ts';
 import { createJeansGeometry, jeansRegions } from '../../src/three/scenes/jeans.ts';
+import { gltfQuad } from '../helpers/gltf.ts';
 
 const QUAD_V = ['v 0 0 0', 'v 1 0 0', 'v 1 2 0', 'v 0 2 0'];
 const QUAD_VT = ['vt 0 0', 'vt 0.5 0', 'vt 0.5 1', 'vt 0 1'];
@@ -17,38 +18,6 @@ function objQuad(opts: { vt?: boolean; vn?: boolean; name?: string; offset?: num
     `f ${corner(1)} ${corner(2)} ${corner(3)}`,
     `f ${corner(1)} ${corner(3)} ${corner(4)}`,
   ].join('\n');
-}
-
-/** A one-quad glTF 2.0 (positions, optional uvs, indices) whose buffer is a data URI or external. */
-function gltfQuad(opts: { uv?: boolean; nodes?: object[]; uri?: string } = {}): { json: Record<string, unknown>; bin: Uint8Array } {
-  const positions = new Float32Array([0, 0, 0, 1, 0, 0, 1, 2, 0, 0, 2, 0]);
-  const uvs = new Float32Array([0, 0, 0.5, 0, 0.5, 1, 0, 1]);
-  const indices = new Uint16Array([0, 1, 2, 0, 2, 3]);
-  const bin = new Uint8Array(48 + 32 + 12);
-  bin.set(new Uint8Array(positions.buffer), 0);
-  bin.set(new Uint8Array(uvs.buffer), 48);
-  bin.set(new Uint8Array(indices.buffer), 80);
-  const attributes: Record<string, number> = { POSITION: 0 };
-  if (opts.uv !== false) attributes.TEXCOORD_0 = 1;
-  const json = {
-    asset: { version: '2.0' },
-    scene: 0,
-    scenes: [{ nodes: [0] }],
-    nodes: opts.nodes ?? [{ name: 'Quad', mesh: 0, translation: [0, 1, 0] }],
-    meshes: [{ name: 'Quad', primitives: [{ attributes, indices: 2 }] }],
-    buffers: [{ byteLength: bin.length, ...(opts.uri !== undefined ? { uri: opts.uri } : {}) }],
-    bufferViews: [
-      { buffer: 0, byteOffset: 0, byteLength: 48 },
-      { buffer: 0, byteOffset: 48, byteLength: 32 },
-      { buffer: 0, byteOffset: 80, byteLength: 12 },
-    ],
-    accessors: [
-      { bufferView: 0, componentType: 5126, count: 4, type: 'VEC3', min: [0, 0, 0], max: [1, 2, 0] },
-      { bufferView: 1, componentType: 5126, count: 4, type: 'VEC2' },
-      { bufferView: 2, componentType: 5123, count: 6, type: 'SCALAR' },
-    ],
-  };
-  return { json, bin };
 }
 
 function gltfText(opts: Parameters<typeof gltfQuad>[0] = {}): string {
@@ -163,6 +132,24 @@ describe('loadGarment: glTF', () => {
     await expect(loadGarment(gltfText({ uri: 'missing.bin' }), 'external.gltf')).rejects.toThrow(
       'external.gltf refers to an external file "missing.bin"; embed its buffers (GLB, or base64 data: URIs)',
     );
+  });
+
+  it('embeds the files a .gltf names (embedGltfBuffers), and leaves everything else as it is', async () => {
+    const { json, bin } = gltfQuad({ uri: 'sub/quad%20data.bin' });
+    const asked: string[] = [];
+    const embedded = embedGltfBuffers(JSON.stringify(json), 'quad.gltf', (name) => (asked.push(name), bin));
+    expect(asked).toEqual(['sub/quad data.bin']);
+    expect((await loadGarment(embedded, 'quad.gltf')).uvBounds).toEqual({ uMin: 0, uMax: 0.5, vMin: 0, vMax: 1 });
+    const never = () => {
+      throw new Error('not asked');
+    };
+    for (const data of [glb(), objQuad(), gltfText(), '{ not json "asset": 1']) expect(embedGltfBuffers(data, 'x', never)).toBe(data);
+    const text = (uri: string) => JSON.stringify(gltfQuad({ uri }).json);
+    expect(() => embedGltfBuffers(text('http://x/q.bin'), 'q.gltf', never)).toThrow('q.gltf: buffer 0 is a URL ("http://x/q.bin"); only files beside the .gltf, or data: URIs, can be read');
+    expect(() => embedGltfBuffers(text('q.bin'), 'q.gltf', never)).toThrow('q.gltf: cannot read buffer 0\'s file "q.bin": not asked');
+    expect(() => embedGltfBuffers(text('q.bin'), 'q.gltf', () => undefined)).toThrow('q.gltf: buffer 0\'s file "q.bin" is missing; open it together with the .gltf');
+    expect(() => embedGltfBuffers(text('q.bin'), 'q.gltf', () => bin.slice(0, 10))).toThrow('q.gltf: buffer 0\'s file "q.bin" has 10 bytes, the glTF says 92');
+    expect(() => embedGltfBuffers(text('q%E0.bin'), 'q.gltf', never)).toThrow('q.gltf: buffer 0\'s file name "q%E0.bin" is not a valid URI');
   });
 });
 
