@@ -14,6 +14,7 @@ import { GLTFLoader, type GLTFLoaderPlugin, type GLTFParser } from 'three/exampl
 import { OBJLoader } from 'three/examples/jsm/loaders/OBJLoader.js';
 import { mergeGeometries, mergeVertices } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 import type { UvBounds } from '../model/wash.ts';
+import { bytesToBase64 } from './base64.ts';
 
 export type GarmentFormat = 'glb' | 'gltf' | 'obj';
 
@@ -182,9 +183,7 @@ export function embedGltfBuffers<T extends GarmentData>(data: T, fileName: strin
     if (!bytes) throw new GarmentError(`${fileName}: buffer ${k}'s file "${name}" is missing; open it together with the .gltf`);
     const need = buffer.byteLength;
     if (typeof need === 'number' && bytes.length < need) throw new GarmentError(`${fileName}: buffer ${k}'s file "${uri}" has ${bytes.length} bytes, the glTF says ${need}`);
-    let binary = '';
-    for (let i = 0; i < bytes.length; i += 0x8000) binary += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
-    buffer.uri = `data:application/octet-stream;base64,${btoa(binary)}`;
+    buffer.uri = `data:application/octet-stream;base64,${bytesToBase64(bytes)}`;
     changed = true;
   });
   return changed ? new TextEncoder().encode(JSON.stringify(json)) : data;

@@ -173,15 +173,19 @@ function statsOf(variants: VariantStats[], name: SpeedVariant): VariantStats | u
  * (a shared CPU) moves both alike.
  */
 export function threadFlatness(r: Pick<ScalingReport, 'sweeps'>, name: SpeedVariant, over?: SpeedVariant): number | null {
-  const sweep = r.sweeps.find((s) => s.sweep === 'threads');
-  const values =
-    sweep?.points.map((p) => {
-      const ms = statsOf(p.variants, name)?.median_ms;
-      const base = over === undefined ? 1 : statsOf(p.variants, over)?.median_ms;
-      return ms !== undefined && base !== undefined && base > 0 ? ms / base : undefined;
-    }) ?? [];
-  const ok = values.filter((x): x is number => x !== undefined && x > 0);
-  return ok.length >= 2 && ok.length === values.length ? Math.max(...ok) / Math.min(...ok) : null;
+  const values = threadValues(r, name, over);
+  return values && values.length >= 2 ? Math.max(...values) / Math.min(...values) : null;
+}
+
+/** The variant's median at each point of the thread sweep (over `over`'s there); null if a point lacks one. */
+function threadValues(r: Pick<ScalingReport, 'sweeps'>, name: SpeedVariant, over?: SpeedVariant): number[] | null {
+  const points = r.sweeps.find((s) => s.sweep === 'threads')?.points ?? [];
+  const values = points.map((p) => {
+    const ms = statsOf(p.variants, name)?.median_ms;
+    const base = over === undefined ? 1 : statsOf(p.variants, over)?.median_ms;
+    return ms !== undefined && ms > 0 && base !== undefined && base > 0 ? ms / base : null;
+  });
+  return values.every((v): v is number => v !== null) ? values : null;
 }
 
 export function scalingMarkdown(r: ScalingReport): string {
@@ -207,11 +211,11 @@ export function scalingMarkdown(r: ScalingReport): string {
   }
   const flat = threadFlatness(r, 'analytic');
   if (flat !== null) L.push(`\`analytic\` across the thread sweep: slowest / fastest median = ${flat.toFixed(2)} (flat is 1).`, '');
+  const ratios = threadValues(r, 'analytic', 'standard');
   const relative = threadFlatness(r, 'analytic', 'standard');
-  if (relative !== null) {
-    const ratios = r.sweeps.find((s) => s.sweep === 'threads')!.points.map((p) => (statsOf(p.variants, 'analytic')!.median_ms / statsOf(p.variants, 'standard')!.median_ms).toFixed(2));
+  if (ratios && relative !== null) {
     L.push(
-      `As times \`standard\` at the same point (timed in the same rounds, so a host whose speed drifts between points moves both alike): ${ratios.join(', ')}; slowest / fastest = ${relative.toFixed(2)}.`,
+      `As times \`standard\` at the same point (timed in the same rounds, so a host whose speed drifts between points moves both alike): ${ratios.map((x) => x.toFixed(2)).join(', ')}; slowest / fastest = ${relative.toFixed(2)}.`,
       '',
     );
   }

@@ -56,6 +56,7 @@ import {
   type SsaaJitter,
 } from './api.ts';
 import { countPrograms, hasFloatRenderTargets, MissingFloatRenderTargetError } from './render.ts';
+import { bytesToBase64 } from '../../three/base64.ts';
 
 /** Seed of the sub-pixel jitter (mulberry32): fixed, so every supersampled image is reproducible. */
 export const JITTER_SEED = 0x5eedf00d;
@@ -569,12 +570,6 @@ export function renderCoverageMask(
   }
 }
 
-export function bytesToBase64(bytes: Uint8Array): string {
-  let s = '';
-  const chunk = 0x8000;
-  for (let i = 0; i < bytes.length; i += chunk) s += String.fromCharCode(...bytes.subarray(i, i + chunk));
-  return btoa(s);
-}
 
 function canvasPng(renderer: THREE.WebGLRenderer): string {
   return renderer.domElement.toDataURL('image/png').replace(/^data:image\/png;base64,/, '');

@@ -12,7 +12,7 @@
 import * as THREE from 'three';
 import type { FabricScene } from '../../three/scenes/index.ts';
 import type { WovenFabricMaterial } from '../../three/WovenFabricMaterial.ts';
-import { bytesToBase64 } from './aa.ts';
+import { bytesToBase64 } from '../../three/base64.ts';
 import type { ExportDraw, ExportDrawState, ExportGeometry, ExportProgram, ExportTexture, ExportUniform, GpuCapture, SpeedVariant } from './speed-api.ts';
 
 /** A variant to capture: its cloth material; ssaa variants supersample `base`'s draws. */
