@@ -281,8 +281,16 @@ def frame(replay: Replay, t: Targets, variant: dict) -> None:
     replay.ctx.enable_only(moderngl.NOTHING)
 
 
-def quantile(xs: list[float], q: float) -> float:
-    s = sorted(xs)
+# moderngl reads GL_TIME_ELAPSED into a 32-bit unsigned integer, so a frame over about 4.29 s reads
+# as 2^32 - 1 ns: such a frame's GPU time is unknown (None), not that figure.
+TIMER_LIMIT_NS = 2**32 - 1
+
+
+def quantile(xs: list, q: float):
+    """The q-quantile of the known values (None: a saturated timer), or None when none is known."""
+    s = sorted(x for x in xs if x is not None)
+    if not s:
+        return None
     pos = q * (len(s) - 1)
     lo = int(pos)
     hi = min(len(s) - 1, lo + 1)
@@ -428,21 +436,29 @@ def main(argv: list[str]) -> int:
                     frame(replay, t, v)
                 ctx.finish()
                 wall_ms[v["name"]].append((time.perf_counter() - c0) * 1000)
-                gpu_ms[v["name"]].append(query.elapsed / 1e6)
+                ns = query.elapsed
+                gpu_ms[v["name"]].append(None if ns >= TIMER_LIMIT_NS else ns / 1e6)
             if (k + 1) % max(1, args.frames // 10) == 0 or k + 1 == args.frames:
                 print(f"[{k + 1}/{args.frames}] {w}x{h}: {time.perf_counter() - t0:.1f} s", file=sys.stderr)
         med = {n: quantile(gpu_ms[n], 0.5) for n in names}
+        rnd = lambda x: None if x is None else round(x, 4)
+        ratio = lambda n, base: round(med[n] / med[base], 4) if med.get(base) and med[n] is not None else None
         rows = []
         for n in names:
+            saturated = sum(x is None for x in gpu_ms[n])
+            if saturated:
+                print(f"run.py: {n} at {w}x{h}: {saturated} of {len(gpu_ms[n])} frames took over {TIMER_LIMIT_NS / 1e9:.2f} s, past what "
+                      "the timer query reads (32 bits of ns); their GPU time is left out (wall time is kept)", file=sys.stderr)
             rows.append({
                 "name": n,
-                "median_ms": round(med[n], 4),
-                "p10_ms": round(quantile(gpu_ms[n], 0.1), 4),
+                "median_ms": rnd(med[n]),
+                "p10_ms": rnd(quantile(gpu_ms[n], 0.1)),
                 "frames": len(gpu_ms[n]),
-                "ratio_to_standard": round(med[n] / med["standard"], 4) if "standard" in med and med["standard"] > 0 else None,
-                "ratio_to_lambert": round(med[n] / med["lambert"], 4) if "lambert" in med and med["lambert"] > 0 else None,
-                "wall_median_ms": round(quantile(wall_ms[n], 0.5), 4),
-                "raw_gpu_ms": [round(x, 4) for x in gpu_ms[n]],
+                "timer_saturated_frames": saturated,
+                "ratio_to_standard": ratio(n, "standard"),
+                "ratio_to_lambert": ratio(n, "lambert"),
+                "wall_median_ms": rnd(quantile(wall_ms[n], 0.5)),
+                "raw_gpu_ms": [rnd(x) for x in gpu_ms[n]],
                 "raw_wall_ms": [round(x, 4) for x in wall_ms[n]],
             })
         results.append({"width": w, "height": h, "variants": rows})
@@ -455,7 +471,7 @@ def main(argv: list[str]) -> int:
         "gl_version": info["GL_VERSION"],
         "software_renderer": software,
         "export": {k: manifest[k] for k in ("revision", "browser", "renderer", "three", "date", "scene", "distance", "width", "height")},
-        "timer": "GL_TIME_ELAPSED query around each frame (median_ms, p10_ms); wall: perf_counter around the frame and glFinish",
+        "timer": "GL_TIME_ELAPSED query around each frame (median_ms, p10_ms; null raw_gpu_ms: a frame past the query's 32-bit ns, counted in timer_saturated_frames); wall: perf_counter around the frame and glFinish",
         "frames": args.frames,
         "warmup": args.warmup,
         "machine": {"platform": platform.platform(), "python": platform.python_version(), "moderngl": moderngl.__version__, "cpus": os.cpu_count()},
@@ -482,7 +498,9 @@ def markdown(r: dict) -> str:
     for s in r["sizes"]:
         lines += [f"## {s['width']} × {s['height']}", "", "| variant | median ms | p10 ms | / standard | / lambert | wall ms |", "|---|---:|---:|---:|---:|---:|"]
         for v in s["variants"]:
-            lines.append(f"| `{v['name']}` | {fmt(v['median_ms'], 3)} | {fmt(v['p10_ms'], 3)} | {fmt(v['ratio_to_standard'])} | {fmt(v['ratio_to_lambert'])} | {fmt(v['wall_median_ms'], 3)} |")
+            k = v.get("timer_saturated_frames") or 0
+            sat = f" ({k} frame{'s' if k > 1 else ''} past the timer)" if k else ""
+            lines.append(f"| `{v['name']}`{sat} | {fmt(v['median_ms'], 3)} | {fmt(v['p10_ms'], 3)} | {fmt(v['ratio_to_standard'])} | {fmt(v['ratio_to_lambert'])} | {fmt(v['wall_median_ms'], 3)} |")
         lines.append("")
     return "\n".join(lines)
 
