@@ -281,9 +281,14 @@ def frame(replay: Replay, t: Targets, variant: dict) -> None:
     replay.ctx.enable_only(moderngl.NOTHING)
 
 
-# moderngl reads GL_TIME_ELAPSED into a 32-bit unsigned integer, so a frame over about 4.29 s reads
-# as 2^32 - 1 ns: such a frame's GPU time is unknown (None), not that figure.
+# moderngl reads GL_TIME_ELAPSED into a 32-bit integer (unsigned in 5.13, signed in some older
+# versions), which GL clamps: a frame over about 4.29 s reads as 2^32 - 1 ns (or one over 2.15 s as
+# 2^31 - 1). Such a frame's GPU time is unknown (None), not that figure.
 TIMER_LIMIT_NS = 2**32 - 1
+
+
+def timer_saturated(ns: int) -> bool:
+    return ns >= TIMER_LIMIT_NS or ns == 2**31 - 1
 
 
 def quantile(xs: list, q: float):
@@ -437,7 +442,7 @@ def main(argv: list[str]) -> int:
                 ctx.finish()
                 wall_ms[v["name"]].append((time.perf_counter() - c0) * 1000)
                 ns = query.elapsed
-                gpu_ms[v["name"]].append(None if ns >= TIMER_LIMIT_NS else ns / 1e6)
+                gpu_ms[v["name"]].append(None if timer_saturated(ns) else ns / 1e6)
             if (k + 1) % max(1, args.frames // 10) == 0 or k + 1 == args.frames:
                 print(f"[{k + 1}/{args.frames}] {w}x{h}: {time.perf_counter() - t0:.1f} s", file=sys.stderr)
         med = {n: quantile(gpu_ms[n], 0.5) for n in names}
@@ -447,8 +452,8 @@ def main(argv: list[str]) -> int:
         for n in names:
             saturated = sum(x is None for x in gpu_ms[n])
             if saturated:
-                print(f"run.py: {n} at {w}x{h}: {saturated} of {len(gpu_ms[n])} frames took over {TIMER_LIMIT_NS / 1e9:.2f} s, past what "
-                      "the timer query reads (32 bits of ns); their GPU time is left out (wall time is kept)", file=sys.stderr)
+                print(f"run.py: {n} at {w}x{h}: {saturated} of {len(gpu_ms[n])} frames took longer than the timer query "
+                      "reads (32 bits of ns: 2.15 or 4.29 s); their GPU time is left out (wall time is kept)", file=sys.stderr)
             rows.append({
                 "name": n,
                 "median_ms": rnd(med[n]),
