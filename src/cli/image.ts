@@ -1,7 +1,8 @@
 /**
- * Node-side image helpers: PNG decode/encode (pngjs), comparison
+ * Node-side image helpers: PNG decode/encode (pngjs), JPEG encode (jpeg-js), comparison
  * (pixelmatch) and summary statistics for "is it blank?" checks.
  */
+import { encode as encodeJpegData } from 'jpeg-js';
 import pixelmatch from 'pixelmatch';
 import { PNG } from 'pngjs';
 import { linearToSrgb, srgbToLinear } from '../model/color.ts';
@@ -21,12 +22,34 @@ export function decodePng(buf: Uint8Array): RgbaImage {
   return { width: png.width, height: png.height, data: new Uint8Array(png.data.buffer, png.data.byteOffset, png.data.byteLength) };
 }
 
-/** Encode 8-bit RGBA as a PNG. */
+/** Whether every pixel's alpha is 255. */
+export function isOpaque(img: RgbaImage): boolean {
+  for (let i = 3; i < img.data.length; i += 4) if (img.data[i] !== 255) return false;
+  return true;
+}
+
+/**
+ * Encode 8-bit RGBA as a PNG: RGB when every pixel is opaque (the same pixels, about an eighth
+ * smaller for a render), RGBA otherwise.
+ */
 export function encodePng(img: RgbaImage): Buffer {
   checkImage(img, 'encodePng');
   const png = new PNG({ width: img.width, height: img.height });
   png.data = Buffer.from(img.data.buffer, img.data.byteOffset, img.data.byteLength);
-  return PNG.sync.write(png);
+  return PNG.sync.write(png, isOpaque(img) ? { colorType: 2 } : {});
+}
+
+/** The JPEG quality of the pictures that are only looked at (the quality bench's grids). */
+export const JPEG_QUALITY = 90;
+
+/**
+ * Encode 8-bit RGBA as a baseline JPEG (alpha dropped; jpeg-js keeps colour at full resolution,
+ * 4:4:4), for large pictures that people look at and no test compares pixel by pixel.
+ */
+export function encodeJpeg(img: RgbaImage, quality: number = JPEG_QUALITY): Buffer {
+  checkImage(img, 'encodeJpeg');
+  if (!(quality >= 1 && quality <= 100)) throw new Error(`encodeJpeg: quality must be from 1 to 100, got ${quality}`);
+  return Buffer.from(encodeJpegData({ width: img.width, height: img.height, data: Buffer.from(img.data.buffer, img.data.byteOffset, img.data.byteLength) }, quality).data);
 }
 
 function checkImage(img: RgbaImage, where: string): void {

@@ -11,7 +11,6 @@ import { quantile, runSpeedBench, SPEED_QUICK, SPEED_VARIANTS, variantStats, typ
 import { GPU_BROWSER_FLAGS } from '../../src/cli/chromium.ts';
 import { main, type CliIo } from '../../src/cli/main.ts';
 import type { ExportDraw, GpuCapture } from '../../src/cli/page/speed-api.ts';
-import { presets } from '../../src/model/index.ts';
 
 function options(raw: Parameters<typeof validateSpeedOptions>[0]): SpeedBenchOptions {
   const o = validateSpeedOptions(raw);
@@ -36,7 +35,9 @@ describe('weft bench speed options', () => {
     expect(options({ preset: 'red-twill', variants: 'analytic,standard' })).toMatchObject({ preset: 'redTwill', variants: ['analytic', 'standard'] });
     expect(options({ scaling: true })).toMatchObject({ mode: 'scaling', frames: 30, resolutions: [256, 512, 1024, 2048], triangles: [10_000, 100_000, 1_000_000], threads: [10, 100, 1000, 1400, 3000] });
     expect(options({ scaling: true, triangles: '10k,2.5k,1M', threads: '10,1000' })).toMatchObject({ triangles: [10_000, 2_500, 1_000_000], threads: [10, 1000] });
-    expect(options({ exportGpu: 'x' })).toMatchObject({ mode: 'export', exportDir: 'x', sizes: [{ width: 480, height: 270 }] });
+    expect(options({ exportGpu: 'x' })).toMatchObject({ mode: 'export', exportDir: 'x', sizes: [{ width: 480, height: 270 }], exportThreads: null });
+    expect(options({ exportGpu: 'x', threads: '700' })).toMatchObject({ mode: 'export', exportThreads: 700 });
+    expect(options({ scaling: true, threads: '700' }).exportThreads).toBeNull();
   });
 
   it('rejects bad input with one line naming the option and the value', () => {
@@ -48,6 +49,8 @@ describe('weft bench speed options', () => {
       [{ sizes: '640x360', width: '10' }, '--sizes and --width / --height exclude each other'],
       [{ scaling: true, exportGpu: 'x' }, '--scaling and --export-gpu exclude each other'],
       [{ threads: '10' }, '--threads needs --scaling'],
+      [{ exportGpu: 'x', threads: '10,700' }, 'with --export-gpu, --threads takes one value (the export\'s density), got "10,700"'],
+      [{ exportGpu: 'x', threads: '0' }, '--threads values must be integers from 1 to 20,000, got "0"'],
       [{ scalingVariants: 'none' }, '--scaling-variants needs --scaling'],
       [{ gpuFlags: '--x' }, '--gpu-flags needs --gpu'],
       [{ gpu: true, gpuFlags: 'use-gl' }, '--gpu-flags must be Chromium flags starting with --, got "use-gl"'],
@@ -136,7 +139,7 @@ function syntheticCapture(): GpuCapture {
   };
 }
 
-const meta = { revision: 'r', browser: 'Chromium 1', renderer: 'test', three: '187', date: '2026-01-01', scene: 'drape' as const, distance: 'mid' as const };
+const meta = { revision: 'r', browser: 'Chromium 1', renderer: 'test', three: '187', date: '2026-01-01', scene: 'drape' as const, distance: 'mid' as const, threads: [900, 700] as [number, number] };
 
 describe('the export manifest for bench/gpu/run.py', () => {
   it('names a file for every program, texel block, attribute, index and reference image, and every reference resolves', () => {
@@ -236,7 +239,7 @@ describe('weft bench speed --scaling and --export-gpu, end to end', () => {
   it('exports the compiled GLSL ES 3.00 of every variant with its uniforms, textures and geometry', async () => {
     const dir = mkdtempSync(join(tmpdir(), 'weft-export-'));
     const { io } = capturingIo();
-    await runSpeedBench(options({ exportGpu: dir, variants: 'standard,analytic,baked,ssaa2', width: '64', height: '36' }), io);
+    await runSpeedBench(options({ exportGpu: dir, variants: 'standard,analytic,baked,ssaa2', width: '64', height: '36', threads: '700' }), io);
     const manifest = JSON.parse(readFileSync(join(dir, 'manifest.json'), 'utf8')) as GpuManifest;
     expect(manifestProblems(manifest, (p) => existsSync(join(dir, p)))).toEqual([]);
     // ssaa2 supersamples `none`, which is captured for it.
@@ -248,7 +251,9 @@ describe('weft bench speed --scaling and --export-gpu, end to end', () => {
     const analytic = manifest.variants.find((v) => v.name === 'analytic') as { draws: ExportDraw[] };
     const cloth = analytic.draws.find((d) => d.object === 'fabric')!;
     expect(cloth.program).toBe(fabric.id);
-    expect(cloth.uniforms.find((u) => u.name === 'fabric.threadsPerUnit')!.value).toEqual([presets.denim.threadsPerUnitU, presets.denim.threadsPerUnitV]);
+    // --threads sets the export's density, and the manifest says which.
+    expect(cloth.uniforms.find((u) => u.name === 'fabric.threadsPerUnit')!.value).toEqual([700, 700]);
+    expect(manifest.threads).toEqual([700, 700]);
     const weave = cloth.uniforms.find((u) => u.name === 'fabricWeave')!;
     const weaveTex = manifest.textures.find((t) => t.id === cloth.textures.find((t) => t.unit === weave.value[0])!.texture)!;
     expect(weaveTex).toMatchObject({ dtype: 'u2', components: 4, integer: true });

@@ -4,12 +4,13 @@ import { existsSync, mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { decode as decodeJpeg } from 'jpeg-js';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { isQualityArgsError, validateQualityOptions } from '../../src/cli/bench/args.ts';
 import { calibrateView, classifyScale, dollyPoses, focalPx, pixelScale, planeRowBands, threadSizes } from '../../src/cli/bench/calibrate.ts';
 import { flicker, maskRows, rmseOverMask, ssimOverMask, unpackMask } from '../../src/cli/bench/metrics.ts';
 import { QUALITY_MODES, QUALITY_QUICK, type QualityReport } from '../../src/cli/bench/quality.ts';
-import { decodePng, type RgbaImage } from '../../src/cli/image.ts';
+import type { RgbaImage } from '../../src/cli/image.ts';
 import { main, type CliIo } from '../../src/cli/main.ts';
 import { presets } from '../../src/model/index.ts';
 
@@ -171,14 +172,14 @@ describe('weft bench quality --quick, end to end', () => {
     expect(code, stderr).toBe(0);
     expect(stderr).toMatch(/estimated/);
     expect(stderr).toMatch(new RegExp(`\\[\\d+/${QUALITY_MODES.length * 6}\\] plane denim far analytic: rmse`));
-    for (const f of ['quality.json', 'quality.md', 'error-vs-distance.svg', 'grid-plane-denim.png', 'grid-drape-denim.png']) {
+    for (const f of ['quality.json', 'quality.md', 'error-vs-distance.svg', 'grid-plane-denim.jpg', 'grid-drape-denim.jpg']) {
       expect(existsSync(join(out, f)), f).toBe(true);
     }
     expect(readFileSync(join(out, 'error-vs-distance.svg'), 'utf8')).toMatch(/^<svg[^>]*xmlns="http:\/\/www.w3.org\/2000\/svg"[\s\S]*<\/svg>\n$/);
     const md = readFileSync(join(out, 'quality.md'), 'utf8');
     expect(md).toMatch(/## Summary: mean over scenes and presets/);
     expect(md).toMatch(/\| `analytic` \|/);
-    const grid = decodePng(readFileSync(join(out, 'grid-drape-denim.png')));
+    const grid = decodeJpeg(readFileSync(join(out, 'grid-drape-denim.jpg')));
     expect(grid.width).toBeGreaterThan(3 * 2 * 160);
     expect(grid.height).toBeGreaterThan(11 * 90);
     console.log(`weft bench quality --quick took ${seconds.toFixed(0)} s`);

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { compareImages, decodePng, encodePng, imageStats, type RgbaImage } from '../../src/cli/image.ts';
+import { decode as decodeJpeg } from 'jpeg-js';
+import { compareImages, decodePng, encodeJpeg, encodePng, imageStats, type RgbaImage } from '../../src/cli/image.ts';
 
 function gradient(width: number, height: number): RgbaImage {
   const data = new Uint8Array(width * height * 4);
@@ -26,6 +27,12 @@ function withBlock(img: RgbaImage, x0: number, y0: number, size: number, rgb: [n
   return { ...img, data };
 }
 
+function withAlpha(img: RgbaImage, a: number): Uint8Array {
+  const data = new Uint8Array(img.data);
+  for (let i = 3; i < data.length; i += 4) data[i] = a;
+  return data;
+}
+
 describe('image helpers', () => {
   it('round-trips through PNG', () => {
     const img = gradient(40, 30);
@@ -33,6 +40,29 @@ describe('image helpers', () => {
     expect(back.width).toBe(40);
     expect(back.height).toBe(30);
     expect(Buffer.compare(back.data, img.data)).toBe(0);
+  });
+
+  it('writes an opaque image as RGB and keeps alpha where a pixel is not opaque', () => {
+    const img = gradient(40, 30);
+    const colourType = (png: Buffer) => png[25]; // IHDR's colour type: 2 RGB, 6 RGBA
+    const rgb = encodePng(img);
+    expect(colourType(rgb)).toBe(2);
+    expect(rgb.length).toBeLessThan(encodePng({ ...img, data: withAlpha(img, 254) }).length);
+    const see = { ...img, data: withAlpha(img, 255) };
+    see.data[3] = 128;
+    const rgba = encodePng(see);
+    expect(colourType(rgba)).toBe(6);
+    expect(Buffer.compare(decodePng(rgba).data, see.data)).toBe(0);
+  });
+
+  it('encodes a JPEG close to the pixels, and refuses a bad quality', () => {
+    const img = gradient(64, 48);
+    const back = decodeJpeg(encodeJpeg(img), { useTArray: true });
+    expect([back.width, back.height]).toEqual([64, 48]);
+    let sum = 0;
+    for (let i = 0; i < img.data.length; i++) if (i % 4 !== 3) sum += Math.abs(back.data[i]! - img.data[i]!);
+    expect(sum / (64 * 48 * 3)).toBeLessThan(2);
+    expect(() => encodeJpeg(img, 0)).toThrow('encodeJpeg: quality must be from 1 to 100, got 0');
   });
 
   it('passes identical images', () => {

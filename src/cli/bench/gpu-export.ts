@@ -52,6 +52,8 @@ export interface ExportMeta {
   date: string;
   scene: SpeedSetup['scene'];
   distance: SpeedSetup['distance'];
+  /** Threads across the cloth along u and v (threadsPerUnitU, V: the drape's uv spans the cloth once). */
+  threads: [number, number];
 }
 
 export interface GpuManifest extends ExportMeta {
@@ -166,6 +168,10 @@ export function manifestProblems(m: GpuManifest, hasFile: (path: string) => bool
   return problems;
 }
 
+function threadsOf(f: { threadsPerUnitU: number; threadsPerUnitV: number }): [number, number] {
+  return [f.threadsPerUnitU, f.threadsPerUnitV];
+}
+
 /** Set the page up at `setup`, capture one frame of every variant and write the export folder. */
 export async function writeGpuExport(harness: Harness, setup: SpeedSetup, dir: string, io: BenchIo): Promise<GpuManifest> {
   const t0 = Date.now();
@@ -183,6 +189,7 @@ export async function writeGpuExport(harness: Harness, setup: SpeedSetup, dir: s
     date: new Date().toISOString(),
     scene: setup.scene,
     distance: setup.distance,
+    threads: threadsOf(setup.fabric as { threadsPerUnitU: number; threadsPerUnitV: number }),
   });
   const problems = manifestProblems(manifest, (p) => files.has(p));
   if (problems.length) throw new Error(`export: the capture is incomplete:\n  ${problems.join('\n  ')}`);

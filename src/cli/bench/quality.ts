@@ -17,7 +17,7 @@
  *   the full run: 256 per frame for 60 frames would take hours on SwiftShader).
  *
  * Each (scene, preset) is one page call for the stills (all views, all modes, one scene build)
- * and one for the dolly. Writes quality.json, quality.md, grid-<scene>-<preset>.png and
+ * and one for the dolly. Writes quality.json, quality.md, grid-<scene>-<preset>.jpg and
  * error-vs-distance.svg into the output folder.
  */
 import { execFileSync } from 'node:child_process';
@@ -28,7 +28,7 @@ import { findPreset, presetNames, type FabricParams, type PresetName } from '../
 import { distances as ALL_DISTANCES, sceneNames as ALL_SCENES, type Distance, type SceneName } from '../../three/scenes/index.ts';
 import { BROWSER_FLAGS, findChromium } from '../chromium.ts';
 import { REPO_ROOT, startHarness, type Harness } from '../harness.ts';
-import { decodePng, encodePng, type RgbaImage } from '../image.ts';
+import { decodePng, encodeJpeg, type RgbaImage } from '../image.ts';
 import { MAX_PAGE_SSAA, type CameraPoseJson, type FabricBatchResult, type FabricRenderParams, type FabricVariant, type SsaaJitter } from '../page/api.ts';
 import { calibrateView, dollyPoses, planeRowBands, type CalibratedView, type PixelScale } from './calibrate.ts';
 import { composeGrid } from './grid.ts';
@@ -92,7 +92,7 @@ export interface QualityBenchOptions {
   dollyHeight: number;
   /** Samples per axis of the dolly's reference sequence. */
   dollyRefSsaa: number;
-  /** Write grid-<scene>-<preset>.png (default true). */
+  /** Write grid-<scene>-<preset>.jpg (default true; a JPEG, about half a PNG's size: the grid is looked at, its errors are in the tables). */
   grids: boolean;
 }
 
@@ -477,7 +477,7 @@ export async function runQualityBench(options: QualityBenchOptions, io: BenchIo)
             rows: variants.map((v) => GRID_LABEL[v.key]),
             cells: gridCells,
           });
-          writeFileSync(join(outDir, `grid-${scene}-${preset}.png`), encodePng(grid));
+          writeFileSync(join(outDir, `grid-${scene}-${preset}.jpg`), encodeJpeg(grid));
         }
 
         // The dolly: flicker of every mode and of the reference sequence.
@@ -567,7 +567,7 @@ export async function runQualityBench(options: QualityBenchOptions, io: BenchIo)
     writeFileSync(join(outDir, 'quality.json'), JSON.stringify(report, null, 2) + '\n');
     writeFileSync(join(outDir, 'quality.md'), qualityMarkdown(report));
     writeFileSync(join(outDir, 'error-vs-distance.svg'), errorVsDistanceSvg(report));
-    io.stderr(`wrote ${['quality.json', 'quality.md', 'error-vs-distance.svg', ...(o.grids ? ['grid-*.png'] : [])].map((f) => join(out, f)).join(', ')} in ${formatDuration(report.timings.total_s)}\n`);
+    io.stderr(`wrote ${['quality.json', 'quality.md', 'error-vs-distance.svg', ...(o.grids ? ['grid-*.jpg'] : [])].map((f) => join(out, f)).join(', ')} in ${formatDuration(report.timings.total_s)}\n`);
     return report;
   } finally {
     await harness.close();

@@ -122,13 +122,13 @@ export function qualityMarkdown(r: QualityReport): string {
         L.push(`| \`${mode}\` | ${cells.join(' | ')} | ${fmt(fr, 2)} |`);
       }
       L.push('');
-      if (o.grids) L.push(`![${scene} ${preset}: modes x distances](grid-${scene}-${preset}.png)`, '');
+      if (o.grids) L.push(`![${scene} ${preset}: modes x distances](grid-${scene}-${preset}.jpg)`, '');
     }
   }
   L.push(
     '## The pictures',
     '',
-    '- `grid-<scene>-<preset>.png`: rows are the reference and the modes, columns the distances (headed with the pixels per thread and per repeat at the image centre); ' +
+    '- `grid-<scene>-<preset>.jpg`: rows are the reference and the modes, columns the distances (headed with the pixels per thread and per repeat at the image centre); ' +
       'each cell is the image and its centre (outlined in yellow) magnified 4 times without filtering, captioned with its RMSE and SSIM.',
     '- `error-vs-distance.svg`: RMSE against distance per mode (log scale), the mean over scenes and presets and each scene on its own.',
     '',

@@ -71,7 +71,7 @@ export function defineSpeedOptions(cmd: Command): Command {
     .option('--sweeps <list>', `with --scaling, comma-separated: ${SWEEPS.join(', ')}`)
     .option('--resolutions <list>', `square image sides of the resolution sweep (default ${SPEED_FULL.resolutions.join(',')})`)
     .option('--triangles <list>', 'cloth triangles of the triangle sweep, k and M allowed (default 10k,100k,1M)')
-    .option('--threads <list>', `threads across the cloth of the thread sweep (default ${SPEED_FULL.threads.join(',')})`)
+    .option('--threads <list>', `threads across the cloth of the thread sweep (default ${SPEED_FULL.threads.join(',')}); with --export-gpu, one value: the export's (default the preset's)`)
     .option('--scaling-variants <list>', `variants of the sweeps (default ${SPEED_FULL.scalingVariants.join(',')})`)
     .option('--export-gpu <dir>', 'write the variants\' programs, uniforms, textures and geometry for bench/gpu/run.py instead of timing');
 }
@@ -127,7 +127,8 @@ function sizes(raw: RawSpeedOptions, fallback: readonly SpeedSize[]): SpeedSize[
 function modeOf(raw: RawSpeedOptions): SpeedBenchOptions['mode'] | QualityArgsError {
   if (raw.scaling && raw.exportGpu !== undefined) return err('--scaling and --export-gpu exclude each other');
   if (raw.exportGpu !== undefined && raw.exportGpu.trim() === '') return err('--export-gpu needs a folder');
-  const scalingOnly = (['sweeps', 'resolutions', 'triangles', 'threads', 'scalingVariants'] as const).find((k) => raw[k] !== undefined);
+  // --threads also sets the export's density (one value).
+  const scalingOnly = (['sweeps', 'resolutions', 'triangles', 'threads', 'scalingVariants'] as const).find((k) => raw[k] !== undefined && !(k === 'threads' && raw.exportGpu !== undefined));
   if (scalingOnly && !raw.scaling) return err(`--${scalingOnly.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`)} needs --scaling`);
   if (raw.gpuFlags !== undefined && !raw.gpu) return err('--gpu-flags needs --gpu');
   return raw.scaling ? 'scaling' : raw.exportGpu !== undefined ? 'export' : 'table';
@@ -167,6 +168,7 @@ export function validateSpeedOptions(raw: RawSpeedOptions): SpeedBenchOptions | 
   if (!Array.isArray(triangles)) return triangles;
   const threads = counts('threads', raw.threads, base.threads, 1, 20_000);
   if (!Array.isArray(threads)) return threads;
+  if (mode === 'export' && raw.threads !== undefined && threads.length !== 1) return err(`with --export-gpu, --threads takes one value (the export's density), got "${raw.threads}"`);
   if (mode === 'scaling' && sweeps.includes('triangles') && scene[0] !== 'drape') return err(`the triangle sweep subdivides the drape; --scene is "${scene[0]}" (leave triangles out of --sweeps)`);
   const gpuFlags = raw.gpuFlags === undefined ? [...GPU_BROWSER_FLAGS] : raw.gpuFlags.split(/\s+/).filter(Boolean);
   if (gpu && gpuFlags.some((f) => !f.startsWith('--'))) return err(`--gpu-flags must be Chromium flags starting with --, got "${raw.gpuFlags}"`);
@@ -175,6 +177,7 @@ export function validateSpeedOptions(raw: RawSpeedOptions): SpeedBenchOptions | 
     quick: raw.quick === true,
     mode,
     exportDir: raw.exportGpu ?? null,
+    exportThreads: mode === 'export' && raw.threads !== undefined ? threads[0]! : null,
     scene: scene[0]!,
     distance: distance[0]!,
     preset: preset[0]!,

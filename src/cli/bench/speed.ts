@@ -45,6 +45,8 @@ export interface SpeedBenchOptions {
   mode: 'table' | 'scaling' | 'export';
   /** Folder of the export (mode 'export'). */
   exportDir: string | null;
+  /** The export's threads across the cloth (null: the preset's). */
+  exportThreads: number | null;
   scene: SceneName;
   distance: Distance;
   preset: PresetName;
@@ -69,7 +71,7 @@ export interface SpeedBenchOptions {
   scalingVariants: SpeedVariant[];
 }
 
-type Profile = Omit<SpeedBenchOptions, 'out' | 'mode' | 'exportDir' | 'gpu' | 'gpuFlags'>;
+type Profile = Omit<SpeedBenchOptions, 'out' | 'mode' | 'exportDir' | 'exportThreads' | 'gpu' | 'gpuFlags'>;
 
 /**
  * The full run. The cloth is seen from the scene's `mid` pose, where it covers 60 % of a square
@@ -488,7 +490,7 @@ export async function runSpeedBench(options: SpeedBenchOptions, io: BenchIo): Pr
   const t0 = Date.now();
   const what =
     o.mode === 'export'
-      ? `export of ${o.variants.length} variants to ${o.exportDir}`
+      ? `export of ${o.variants.length} variants to ${o.exportDir}${o.exportThreads === null ? '' : ` at ${o.exportThreads} threads across the cloth`}`
       : o.mode === 'scaling'
         ? `scaling sweeps ${o.sweeps.join(', ')} of ${o.scalingVariants.join(', ')}, ${o.frames} frames each`
         : `${o.variants.length} variants x ${o.frames} frames at ${o.sizes.map((s) => `${s.width}x${s.height}`).join(' and ')}`;
@@ -499,7 +501,7 @@ export async function runSpeedBench(options: SpeedBenchOptions, io: BenchIo): Pr
   const session = await openSession(o, io);
   try {
     if (o.mode === 'export') {
-      await writeGpuExport(session.harness, baseSetup(o, o.sizes[0]!, o.variants), o.exportDir!, io);
+      await writeGpuExport(session.harness, baseSetup(o, o.sizes[0]!, o.variants, o.exportThreads ?? undefined), o.exportDir!, io);
       return null;
     }
     return o.mode === 'scaling' ? await runScaling(options, session, io, t0) : await runTable(options, session, io, t0);
