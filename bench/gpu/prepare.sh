@@ -2,8 +2,9 @@
 # Prepares bench/gpu/ for a GPU machine that has no browser and no package registry (this
 # project's device machines): the export of the compiled programs (needs Chromium, so it is made
 # here), the moderngl wheels for the GPU machine's Python, and the EGL loader's Debian packages in
-# case it has none. Everything goes under bench/gpu/ in git-ignored folders, which the run carries:
-#   carry: ["bench/gpu/export", "bench/gpu/wheels", "bench/gpu/debs"]
+# case it has none. Everything goes under bench/gpu/ in git-ignored folders, packed into one
+# bench/gpu/carry.tar.gz (about 4 MiB; a device run carries 64 MiB with the tree), which the run carries:
+#   carry: ["bench/gpu/carry.tar.gz"]
 # and on the GPU machine: bash bench/gpu/device.sh   (results in $OUT, or bench/gpu/results)
 #
 #   bash bench/gpu/prepare.sh [weft bench speed options, e.g. --variants standard,analytic]
@@ -36,6 +37,6 @@ if [ "${NO_DEBS:-}" != 1 ]; then
   apt-get "${apt[@]}" -qq update
   (cd "$gpu/debs" && apt-get "${apt[@]}" -qq download libegl1 libglvnd0 libopengl0 libgl1 libglx0 libgles2)
 fi
-du -sh "$gpu/export" "$gpu/wheels" >&2
-[ -d "$gpu/debs" ] && du -sh "$gpu/debs" >&2
-echo "prepare.sh: ready; carry bench/gpu/export, bench/gpu/wheels and bench/gpu/debs, and run: bash bench/gpu/device.sh" >&2
+tar -C "$gpu" -czf "$gpu/carry.tar.gz" export wheels $([ -d "$gpu/debs" ] && echo debs)
+du -sh "$gpu/export" "$gpu/wheels" "$gpu/carry.tar.gz" >&2
+echo "prepare.sh: ready; carry [\"bench/gpu/carry.tar.gz\"] and run: bash bench/gpu/device.sh" >&2

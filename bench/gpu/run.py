@@ -381,6 +381,8 @@ def main(argv: list[str]) -> int:
     ap.add_argument("--png", action="store_true", help="write each variant's image at each size")
     ap.add_argument("--compare", action="store_true", help="at the export's size: mean absolute difference to Chromium's image per variant")
     ap.add_argument("--device-index", type=int, default=0, help="EGL device (default 0)")
+    ap.add_argument("--threads", type=int, help="threads across the cloth: sets the fabric draws' fabric.threadsPerUnit, the one uniform "
+                    "that the density changes (the export's programs and textures do not depend on it), for the thread sweep")
     args = ap.parse_args(argv)
     if args.frames < 1 or args.warmup < 0:
         ap.error("--frames must be at least 1 and --warmup at least 0")
@@ -398,6 +400,17 @@ def main(argv: list[str]) -> int:
         if bad:
             ap.error(f"--variants: {', '.join(bad)} not in the export ({', '.join(names)})")
         names = [n for n in names if n in wanted]
+    threads = manifest.get("threads")
+    if args.threads is not None:
+        if not 1 <= args.threads <= 20000:
+            ap.error(f"--threads must be from 1 to 20000, got {args.threads}")
+        # The drape's uv spans the cloth once, so threads across it are threads per uv unit (weft bench speed --threads).
+        for v in manifest["variants"]:
+            for d in v.get("draws", []):
+                for u in d["uniforms"]:
+                    if d.get("object") == "fabric" and u["name"] == "fabric.threadsPerUnit":
+                        u["value"] = [float(args.threads), float(args.threads)]
+        threads = [args.threads, args.threads]
     aspect = manifest["width"] / manifest["height"]
     for w, h in args.sizes:
         if abs(w / h - aspect) > 0.01:
@@ -475,7 +488,8 @@ def main(argv: list[str]) -> int:
         "vendor": info["GL_VENDOR"],
         "gl_version": info["GL_VERSION"],
         "software_renderer": software,
-        "export": {k: manifest[k] for k in ("revision", "browser", "renderer", "three", "date", "scene", "distance", "width", "height")},
+        "threads": threads,
+        "export": {k: manifest.get(k) for k in ("revision", "browser", "renderer", "three", "date", "scene", "distance", "threads", "width", "height")},
         "timer": "GL_TIME_ELAPSED query around each frame (median_ms, p10_ms; null raw_gpu_ms: a frame past the query's 32-bit ns, counted in timer_saturated_frames); wall: perf_counter around the frame and glFinish",
         "frames": args.frames,
         "warmup": args.warmup,
@@ -491,9 +505,11 @@ def main(argv: list[str]) -> int:
 
 def markdown(r: dict) -> str:
     e = r["export"]
+    t = r.get("threads")
+    threads = "" if t is None else f", {t[0]} threads across the cloth" if t[0] == t[1] else f", {t[0]} × {t[1]} threads across the cloth (u × v)"
     lines = ["# Speed, native replay: `bench/gpu/run.py`", ""]
     lines.append(f"GL renderer \"{r['renderer']}\" ({r['gl_version']}), {r['date'][:10]}; export of revision `{e['revision'][:12]}` "
-                 f"({e['scene']}, `{e['distance']}` pose; programs compiled by {e['browser']} on \"{e['renderer']}\"). "
+                 f"({e['scene']}, `{e['distance']}` pose{threads}; programs compiled by {e['browser']} on \"{e['renderer']}\"). "
                  f"{r['frames']} timed frames per variant after {r['warmup']} warm-up frames, round-robin; GPU time by timer query.")
     lines.append("")
     if r["software_renderer"]:
