@@ -29,18 +29,20 @@ def main(argv: list[str]) -> int:
             print(f"sweep.py: {f}: no thread density recorded (run run.py with --threads N)", file=sys.stderr)
             return 2
         threads = t[0] if t[0] == t[1] else f"{t[0]} × {t[1]}"
+        # A software renderer draws outside the timer query (run.py's note): its wall time is the figure.
+        key = "wall_median_ms" if r["software_renderer"] else "median_ms"
         for s in r["sizes"]:
-            points.append({"threads": threads, "width": s["width"], "height": s["height"],
-                           "variants": {v["name"]: v["median_ms"] for v in s["variants"]}, "renderer": r["renderer"],
+            points.append({"threads": threads, "width": s["width"], "height": s["height"], "timing": key,
+                           "variants": {v["name"]: v[key] for v in s["variants"]}, "renderer": r["renderer"],
                            "software_renderer": r["software_renderer"], "revision": r["export"]["revision"]})
     points.sort(key=lambda p: (p["width"] * p["height"], float(str(p["threads"]).split(" ")[0])))
     names = list(dict.fromkeys(n for p in points for n in p["variants"]))
     lines = ["# Thread-density sweep, native replay (`bench/gpu/sweep.py`)", ""]
     first = points[0]
-    lines.append(f"GL renderer \"{first['renderer']}\"; export of revision `{first['revision'][:12]}`; median GPU ms per frame"
-                 " (run.py), and × `standard` at the same density.")
+    lines.append(f"GL renderer \"{first['renderer']}\"; export of revision `{first['revision'][:12]}`; median ms per frame"
+                 " (run.py's GPU timer, or its wall time on a software renderer), and × `standard` at the same density.")
     if any(p["software_renderer"] for p in points):
-        lines += ["", "**Software renderer**: a CPU's times, not a GPU figure (and its timer-query columns undercount)."]
+        lines += ["", "**Software renderer**: a CPU's wall times, not a GPU figure."]
     flat = []
     for size in dict.fromkeys((p["width"], p["height"]) for p in points):
         rows = [p for p in points if (p["width"], p["height"]) == size]
