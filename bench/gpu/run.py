@@ -405,11 +405,15 @@ def main(argv: list[str]) -> int:
         if not 1 <= args.threads <= 20000:
             ap.error(f"--threads must be from 1 to 20000, got {args.threads}")
         # The drape's uv spans the cloth once, so threads across it are threads per uv unit (weft bench speed --threads).
+        changed = 0
         for v in manifest["variants"]:
             for d in v.get("draws", []):
                 for u in d["uniforms"]:
                     if d.get("object") == "fabric" and u["name"] == "fabric.threadsPerUnit":
                         u["value"] = [float(args.threads), float(args.threads)]
+                        changed += 1
+        if changed == 0:
+            ap.error("--threads: the export has no fabric draw with a fabric.threadsPerUnit uniform to set")
         threads = [args.threads, args.threads]
     aspect = manifest["width"] / manifest["height"]
     for w, h in args.sizes:
