@@ -4,7 +4,7 @@
 # export's size against Chromium's images, then the timed run (run.py's defaults: 1920 x 1080 and
 # 3840 x 2160, 40 frames a variant), then the thread sweep. Results in $OUT (this project's device runs bring that
 # folder back), else bench/gpu/results: gpu.json, gpu.md, check.md, log.txt, threads.json and
-# threads.md (THREADS: the sweep's densities, default 10,300,700,1400,3000; empty: no sweep).
+# threads.md (THREADS: the sweep's densities, default 10,100,300,700,1000,1400,3000; empty: no sweep).
 #   bash bench/gpu/device.sh [run.py options for the timed run, e.g. --frames 60]
 # USE_WHEELS=1 installs the carried wheels even where python3 has a moderngl (to test them);
 # SWEEP_ARGS replaces the thread sweep's run.py options (default --sizes 1920x1080).
@@ -44,7 +44,7 @@ python3 "$gpu/run.py" "$gpu/export" --out "$out" "$@" || exit 1
 # The thread-density sweep at 1920 x 1080: the same programs and textures, the fabric's
 # threadsPerUnit set by run.py --threads (the one uniform that the density changes), into threads.md.
 sweep=()
-IFS=, read -ra densities <<< "${THREADS-10,300,700,1400,3000}"
+IFS=, read -ra densities <<< "${THREADS-10,100,300,700,1000,1400,3000}"
 for t in "${densities[@]}"; do
   echo "device.sh: thread sweep, $t threads across the cloth"
   python3 "$gpu/run.py" "$gpu/export" --variants standard,analytic,baked --threads "$t" ${SWEEP_ARGS:---sizes 1920x1080} --out "/tmp/weft-threads/$t" || exit 1
