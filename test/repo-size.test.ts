@@ -10,7 +10,7 @@ import { describe, expect, it } from 'vitest';
 const root = fileURLToPath(new URL('..', import.meta.url));
 const MIB = 2 ** 20;
 /** 64 MiB a device run, less bench/gpu's carry (about 4 MiB), shared/ and room to grow. */
-export const TREE_BUDGET_MIB = 48;
+const TREE_BUDGET_MIB = 48;
 
 function trackedFiles(): string[] | null {
   try {

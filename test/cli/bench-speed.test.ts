@@ -48,7 +48,7 @@ describe('weft bench speed options', () => {
       [{ sizes: '100x' }, '--sizes entries must be WxH with sides from 16 to 8192, got "100x"'],
       [{ sizes: '640x360', width: '10' }, '--sizes and --width / --height exclude each other'],
       [{ scaling: true, exportGpu: 'x' }, '--scaling and --export-gpu exclude each other'],
-      [{ threads: '10' }, '--threads needs --scaling'],
+      [{ threads: '10' }, '--threads needs --scaling (or, one value, --export-gpu)'],
       [{ exportGpu: 'x', threads: '10,700' }, 'with --export-gpu, --threads takes one value (the export\'s density), got "10,700"'],
       [{ exportGpu: 'x', threads: '0' }, '--threads values must be integers from 1 to 20,000, got "0"'],
       [{ scalingVariants: 'none' }, '--scaling-variants needs --scaling'],

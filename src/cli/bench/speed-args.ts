@@ -129,7 +129,7 @@ function modeOf(raw: RawSpeedOptions): SpeedBenchOptions['mode'] | QualityArgsEr
   if (raw.exportGpu !== undefined && raw.exportGpu.trim() === '') return err('--export-gpu needs a folder');
   // --threads also sets the export's density (one value).
   const scalingOnly = (['sweeps', 'resolutions', 'triangles', 'threads', 'scalingVariants'] as const).find((k) => raw[k] !== undefined && !(k === 'threads' && raw.exportGpu !== undefined));
-  if (scalingOnly && !raw.scaling) return err(`--${scalingOnly.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`)} needs --scaling`);
+  if (scalingOnly && !raw.scaling) return err(`--${scalingOnly.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`)} needs --scaling${scalingOnly === 'threads' ? ' (or, one value, --export-gpu)' : ''}`);
   if (raw.gpuFlags !== undefined && !raw.gpu) return err('--gpu-flags needs --gpu');
   return raw.scaling ? 'scaling' : raw.exportGpu !== undefined ? 'export' : 'table';
 }
