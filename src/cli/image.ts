@@ -23,7 +23,7 @@ export function decodePng(buf: Uint8Array): RgbaImage {
 }
 
 /** Whether every pixel's alpha is 255. */
-export function isOpaque(img: RgbaImage): boolean {
+function isOpaque(img: RgbaImage): boolean {
   for (let i = 3; i < img.data.length; i += 4) if (img.data[i] !== 255) return false;
   return true;
 }

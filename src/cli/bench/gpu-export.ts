@@ -168,10 +168,6 @@ export function manifestProblems(m: GpuManifest, hasFile: (path: string) => bool
   return problems;
 }
 
-function threadsOf(f: { threadsPerUnitU: number; threadsPerUnitV: number }): [number, number] {
-  return [f.threadsPerUnitU, f.threadsPerUnitV];
-}
-
 /** Set the page up at `setup`, capture one frame of every variant and write the export folder. */
 export async function writeGpuExport(harness: Harness, setup: SpeedSetup, dir: string, io: BenchIo): Promise<GpuManifest> {
   const t0 = Date.now();
@@ -181,6 +177,7 @@ export async function writeGpuExport(harness: Harness, setup: SpeedSetup, dir: s
   const capture = await page.evaluate(() => window.weftSpeed!.exportGpu());
   await page.evaluate(() => window.weftSpeed!.teardown());
   if (harness.errors.length) throw new Error(`export: the page reported errors:\n  ${harness.errors.join('\n  ')}`);
+  const fabric = setup.fabric as { threadsPerUnitU: number; threadsPerUnitV: number };
   const { manifest, files } = buildGpuExport(capture, {
     revision: gitRevision(),
     browser: `Chromium ${harness.browser.version()}`,
@@ -189,7 +186,7 @@ export async function writeGpuExport(harness: Harness, setup: SpeedSetup, dir: s
     date: new Date().toISOString(),
     scene: setup.scene,
     distance: setup.distance,
-    threads: threadsOf(setup.fabric as { threadsPerUnitU: number; threadsPerUnitV: number }),
+    threads: [fabric.threadsPerUnitU, fabric.threadsPerUnitV],
   });
   const problems = manifestProblems(manifest, (p) => files.has(p));
   if (problems.length) throw new Error(`export: the capture is incomplete:\n  ${problems.join('\n  ')}`);

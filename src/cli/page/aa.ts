@@ -570,7 +570,6 @@ export function renderCoverageMask(
   }
 }
 
-
 function canvasPng(renderer: THREE.WebGLRenderer): string {
   return renderer.domElement.toDataURL('image/png').replace(/^data:image\/png;base64,/, '');
 }
