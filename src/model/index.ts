@@ -28,3 +28,4 @@ export * from './vec3.ts';
 export * from './wash.ts';
 export * from './valueNoise.ts';
 export * from './wif/index.ts';
+export * from './draft.ts';

@@ -45,9 +45,18 @@ export type ColorParamKey = {
 }[keyof FabricParams];
 export type SequenceParamKey = 'warpColours' | 'weftColours';
 
+/**
+ * Where the studio shows a parameter: with the weave (the pattern and the density, which the
+ * studio edits as a draft and in ends and picks per cm), with the yarn, with the colours, or behind
+ * the "advanced" fold (values a designer rarely changes).
+ */
+export type ParamGroup = 'weave' | 'yarn' | 'colour' | 'advanced';
+
 interface SpecBase {
+  /** A plain name for a designer; the precise one is in `meaning`. */
   label: string;
   meaning: string;
+  group: ParamGroup;
   /** Where the seed paper names it (symbol and equation). */
   seed?: string;
 }
@@ -109,6 +118,7 @@ export const parameterSpecs = {
   pattern: {
     kind: 'pattern',
     label: 'Weave pattern',
+    group: 'weave',
     meaning: 'W x H repeat of cells: 1 where the warp yarn is on top, 0 where the weft is. Rows are picks (along v), columns ends (along u).',
     unit: 'cells',
     min: 1,
@@ -118,6 +128,7 @@ export const parameterSpecs = {
   threadsPerUnitU: {
     kind: 'number',
     label: 'Ends per UV unit',
+    group: 'weave',
     meaning: 'Warp ends (threads crossed when moving along u, the weft direction) per unit of texture u.',
     unit: 'threads / UV unit',
     min: 1,
@@ -130,6 +141,7 @@ export const parameterSpecs = {
   threadsPerUnitV: {
     kind: 'number',
     label: 'Picks per UV unit',
+    group: 'weave',
     meaning: 'Weft picks (threads crossed when moving along v, the warp direction) per unit of texture v.',
     unit: 'threads / UV unit',
     min: 1,
@@ -141,7 +153,8 @@ export const parameterSpecs = {
   },
   exponentAlong: {
     kind: 'number',
-    label: 'Highlight exponent along the yarn',
+    label: 'Sheen length along the yarn',
+    group: 'yarn',
     meaning: 'Ashikhmin-Shirley exponent for half vectors tilted along the yarn: large values give a highlight that is narrow along the yarn.',
     unit: '1',
     min: 1,
@@ -153,7 +166,8 @@ export const parameterSpecs = {
   },
   exponentAcross: {
     kind: 'number',
-    label: 'Highlight exponent across the yarn',
+    label: 'Sheen spread across the yarn',
+    group: 'yarn',
     meaning: 'Ashikhmin-Shirley exponent for half vectors tilted across the yarn: small values spread the highlight across it.',
     unit: '1',
     min: 1,
@@ -165,7 +179,8 @@ export const parameterSpecs = {
   },
   fresnelF0: {
     kind: 'number',
-    label: 'Fresnel reflectance at normal incidence',
+    label: 'Surface reflectance',
+    group: 'advanced',
     meaning: 'Schlick F0 of the fibre surface (0.04 for a dielectric of index 1.5; 0.02-0.06 for textile fibres).',
     unit: '1',
     min: 0,
@@ -176,7 +191,8 @@ export const parameterSpecs = {
   },
   fibresPerYarn: {
     kind: 'number',
-    label: 'Fibre ridges per yarn',
+    label: 'Fibres per yarn',
+    group: 'yarn',
     meaning: 'Number of fibre strands per yarn: the sawtooth of eqs. 3-4 repeats this many times per thread length.',
     unit: 'per thread',
     min: 1,
@@ -188,7 +204,8 @@ export const parameterSpecs = {
   },
   fibreCurvature: {
     kind: 'number',
-    label: 'Fibre curvature',
+    label: 'Fibre relief',
+    group: 'yarn',
     meaning: 'Amplitude of the fibre sawtooth in the normal (0: smooth yarn, 0.5: strongly ridged).',
     unit: 'normal slope',
     min: 0,
@@ -199,7 +216,8 @@ export const parameterSpecs = {
   },
   yarnCurvature: {
     kind: 'number',
-    label: 'Yarn curvature',
+    label: 'Yarn roundness',
+    group: 'yarn',
     meaning: 'Tilt of the normal at the edge of a yarn (0: flat ribbon, 0.8: round yarn with dark sides).',
     unit: 'normal slope',
     min: 0,
@@ -210,7 +228,8 @@ export const parameterSpecs = {
   },
   fibreSlope: {
     kind: 'number',
-    label: 'Fibre slope (twist)',
+    label: 'Twist',
+    group: 'yarn',
     meaning: 'Phase shift of the fibre ridges across the yarn: 0 gives ridges square to the yarn, 0.5 gives 45-degree twist ridges; the sign is the twist direction (S or Z).',
     unit: 'thread lengths per yarn half-width',
     min: -4,
@@ -221,7 +240,8 @@ export const parameterSpecs = {
   },
   yarnCrimp: {
     kind: 'number',
-    label: 'Yarn crimp',
+    label: 'Crimp at the crossings',
+    group: 'yarn',
     meaning: 'Tilt of the normal where a float ends and its yarn dives under the crossing yarn, over the last half cell (0: the paper\'s flat float ends).',
     unit: 'normal slope',
     min: 0,
@@ -232,7 +252,8 @@ export const parameterSpecs = {
   },
   warpDiffuse: {
     kind: 'color',
-    label: 'Warp diffuse colour',
+    label: 'Warp colour',
+    group: 'colour',
     meaning: 'Diffuse albedo of the warp yarns.',
     unit: 'sRGB hex',
     default: '#8c8c8c',
@@ -240,7 +261,8 @@ export const parameterSpecs = {
   },
   warpSpecular: {
     kind: 'color',
-    label: 'Warp specular colour',
+    label: 'Warp sheen colour',
+    group: 'advanced',
     meaning: 'Colour that scales the warp yarns\' specular lobe.',
     unit: 'sRGB hex',
     default: '#ffffff',
@@ -248,7 +270,8 @@ export const parameterSpecs = {
   },
   weftDiffuse: {
     kind: 'color',
-    label: 'Weft diffuse colour',
+    label: 'Weft colour',
+    group: 'colour',
     meaning: 'Diffuse albedo of the weft yarns.',
     unit: 'sRGB hex',
     default: '#8c8c8c',
@@ -256,7 +279,8 @@ export const parameterSpecs = {
   },
   weftSpecular: {
     kind: 'color',
-    label: 'Weft specular colour',
+    label: 'Weft sheen colour',
+    group: 'advanced',
     meaning: 'Colour that scales the weft yarns\' specular lobe.',
     unit: 'sRGB hex',
     default: '#ffffff',
@@ -264,7 +288,8 @@ export const parameterSpecs = {
   },
   noiseAmount: {
     kind: 'number',
-    label: 'Per-yarn noise',
+    label: 'Yarn irregularity',
+    group: 'yarn',
     meaning: 'Kang\'s per-yarn brightness variation: each yarn is darkened by a stable random share of up to this amount.',
     unit: '1',
     min: 0,
@@ -275,7 +300,8 @@ export const parameterSpecs = {
   },
   warpColours: {
     kind: 'sequence',
-    label: 'Warp colour sequence',
+    label: 'Warping plan',
+    group: 'colour',
     meaning: 'Yarn-dyed warp: stripes of { count, diffuse, specular? } repeating along u, one colour per end (a warping plan or a tartan sett); empty: every end has the warp colours.',
     unit: 'threads',
     max: MAX_SEQUENCE_THREADS,
@@ -284,7 +310,8 @@ export const parameterSpecs = {
   },
   weftColours: {
     kind: 'sequence',
-    label: 'Weft colour sequence',
+    label: 'Weft plan',
+    group: 'colour',
     meaning: 'Yarn-dyed weft: stripes of { count, diffuse, specular? } repeating along v, one colour per pick; empty: every pick has the weft colours.',
     unit: 'threads',
     max: MAX_SEQUENCE_THREADS,
@@ -311,29 +338,29 @@ const HEX = /^#[0-9a-fA-F]{6}$/;
 function numberSchema(key: string, spec: NumberSpec) {
   const unit = spec.unit === '1' ? '' : ` (${spec.unit})`;
   return z
-    .number({ error: (iss) => (Number.isNaN(iss.input) ? `${key}: NaN is out of range [${spec.min}, ${spec.max}]${unit}` : `${key}: expected a number, got ${describe(iss.input)}`) })
+    .number({ error: (iss) => (Number.isNaN(iss.input) ? `${key}: NaN is out of range [${spec.min}, ${spec.max}]${unit}` : `${key}: expected a number, got ${describeValue(iss.input)}`) })
     .refine((v) => Number.isFinite(v) && v >= spec.min && v <= spec.max, {
-      error: (iss) => `${key}: ${describe(iss.input)} is out of range [${spec.min}, ${spec.max}]${unit}`,
+      error: (iss) => `${key}: ${describeValue(iss.input)} is out of range [${spec.min}, ${spec.max}]${unit}`,
     })
     .refine((v) => !spec.integer || Number.isInteger(v), {
-      error: (iss) => `${key}: ${describe(iss.input)} must be a whole number`,
+      error: (iss) => `${key}: ${describeValue(iss.input)} must be a whole number`,
     });
 }
 
 function colorSchema(key: string) {
   return z
-    .string({ error: (iss) => `${key}: expected an sRGB colour like "#1a2b3c", got ${describe(iss.input)}` })
-    .regex(HEX, { error: (iss) => `${key}: ${describe(iss.input)} is not an sRGB colour like "#1a2b3c"` });
+    .string({ error: (iss) => `${key}: expected an sRGB colour like "#1a2b3c", got ${describeValue(iss.input)}` })
+    .regex(HEX, { error: (iss) => `${key}: ${describeValue(iss.input)} is not an sRGB colour like "#1a2b3c"` });
 }
 
 const patternSchema = z
   .object(
     {
       rows: z.array(z.array(z.unknown()), {
-        error: (iss) => `pattern.rows: expected an array of rows of 0/1 cells, got ${describe(iss.input)}`,
+        error: (iss) => `pattern.rows: expected an array of rows of 0/1 cells, got ${describeValue(iss.input)}`,
       }),
     },
-    { error: (iss) => `pattern: expected { rows: [[0,1,...], ...] }, got ${describe(iss.input)}` },
+    { error: (iss) => `pattern: expected { rows: [[0,1,...], ...] }, got ${describeValue(iss.input)}` },
   )
   .superRefine((p, ctx) => {
     const H = p.rows.length;
@@ -344,25 +371,25 @@ const patternSchema = z
     p.rows.forEach((row, j) => {
       if (row.length !== W) ctx.addIssue({ code: 'custom', message: `pattern.rows[${j}]: has ${row.length} cells, row 0 has ${W}; all rows must be equally long` });
       row.forEach((c, i) => {
-        if (c !== 0 && c !== 1) ctx.addIssue({ code: 'custom', message: `pattern.rows[${j}][${i}]: ${describe(c)} is not 0 (weft up) or 1 (warp up)` });
+        if (c !== 0 && c !== 1) ctx.addIssue({ code: 'custom', message: `pattern.rows[${j}][${i}]: ${describeValue(c)} is not 0 (weft up) or 1 (warp up)` });
       });
     });
   });
 
 function sequenceSchema(key: string) {
-  const hex = z.string().regex(HEX, { error: (iss) => `${describe(iss.input)} is not an sRGB colour like "#1a2b3c"` });
+  const hex = z.string().regex(HEX, { error: (iss) => `${describeValue(iss.input)} is not an sRGB colour like "#1a2b3c"` });
   const stripe = z.strictObject(
     {
       count: z
-        .number({ error: (iss) => `expected a thread count, got ${describe(iss.input)}` })
-        .refine((v) => Number.isInteger(v) && v >= 1 && v <= MAX_SEQUENCE_THREADS, { error: (iss) => `${describe(iss.input)} is not a whole thread count in [1, ${MAX_SEQUENCE_THREADS}]` }),
+        .number({ error: (iss) => `expected a thread count, got ${describeValue(iss.input)}` })
+        .refine((v) => Number.isInteger(v) && v >= 1 && v <= MAX_SEQUENCE_THREADS, { error: (iss) => `${describeValue(iss.input)} is not a whole thread count in [1, ${MAX_SEQUENCE_THREADS}]` }),
       diffuse: hex,
       specular: hex.optional(),
     },
-    { error: (iss) => (iss.code === 'unrecognized_keys' ? `unknown field ${iss.keys.join(', ')}; a stripe is { count, diffuse, specular? }` : `expected a stripe { count, diffuse, specular? }, got ${describe(iss.input)}`) },
+    { error: (iss) => (iss.code === 'unrecognized_keys' ? `unknown field ${iss.keys.join(', ')}; a stripe is { count, diffuse, specular? }` : `expected a stripe { count, diffuse, specular? }, got ${describeValue(iss.input)}`) },
   );
   return z
-    .array(stripe, { error: (iss) => `${key}: expected a list of stripes [{ count, diffuse, specular? }], got ${describe(iss.input)}` })
+    .array(stripe, { error: (iss) => `${key}: expected a list of stripes [{ count, diffuse, specular? }], got ${describeValue(iss.input)}` })
     .optional()
     .superRefine((seq, ctx) => {
       const n = sequenceLength(seq);
@@ -370,8 +397,9 @@ function sequenceSchema(key: string) {
     });
 }
 
-function describe(v: unknown): string {
-  if (typeof v === 'string') return JSON.stringify(v);
+/** A value as an error message quotes it: strings quoted, long values cut to about 40 characters. */
+export function describeValue(v: unknown): string {
+  if (typeof v === 'string') return JSON.stringify(v.length > 40 ? v.slice(0, 37) + '...' : v);
   if (v === undefined) return 'nothing';
   if (typeof v === 'number') return String(v);
   try {
@@ -392,7 +420,7 @@ export const fabricParamsSchema = z.strictObject(shape, {
   error: (iss) =>
     iss.code === 'unrecognized_keys'
       ? `unknown parameter${iss.keys.length > 1 ? 's' : ''} ${iss.keys.map((k) => JSON.stringify(k)).join(', ')}; known: ${Object.keys(parameterSpecs).join(', ')}`
-      : `parameters: expected an object, got ${describe(iss.input)}`,
+      : `parameters: expected an object, got ${describeValue(iss.input)}`,
 });
 
 export type ValidationResult = { ok: true; params: FabricParams } | { ok: false; errors: string[] };
@@ -420,7 +448,7 @@ export function validateParams(input: unknown): ValidationResult {
  */
 export function mergeParams(base: FabricParams, overrides: unknown): ValidationResult {
   if (typeof overrides !== 'object' || overrides === null || Array.isArray(overrides)) {
-    return { ok: false, errors: [`parameters: expected an object of parameter overrides, got ${describe(overrides)}`] };
+    return { ok: false, errors: [`parameters: expected an object of parameter overrides, got ${describeValue(overrides)}`] };
   }
   return validateParams({ ...base, ...(overrides as object) });
 }

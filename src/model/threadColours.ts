@@ -69,17 +69,25 @@ export class SettError extends Error {
 
 /**
  * A sett in the weavers' notation, "K4 R24 K24 Y4": a colour name from `palette` followed by its
- * thread count, separated by spaces. With `symmetric`, the sett is a half sett between two pivots
- * (as tartans are recorded): it is woven forwards then backwards, the pivot stripes not doubled,
- * so "K4 R24 Y4" gives K4 R24 Y4 R24 (the repeat is 2 x 32 - 4 - 4 threads).
+ * thread count, separated by spaces. A colour outside the palette may be written as its sRGB hex,
+ * then an optional "×" (or "x", "*") and the count: "#1a2b3c×12" or "#1a2b3c12". With
+ * `symmetric`, the sett is a half sett between two pivots (as tartans are recorded): it is woven
+ * forwards then backwards, the pivot stripes not doubled, so "K4 R24 Y4" gives K4 R24 Y4 R24 (the
+ * repeat is 2 x 32 - 4 - 4 threads).
  */
 export function parseSett(text: string, palette: Readonly<Record<string, string>>, symmetric = false): ThreadStripe[] {
   const tokens = text.trim().split(/\s+/).filter((t) => t.length > 0);
   if (tokens.length === 0) throw new SettError('sett: empty; expected stripes like "K4 R24"');
   const stripes = tokens.map((t) => {
+    const hex = /^(#[0-9a-fA-F]{6})[×xX*]?(\d+)$/.exec(t);
+    if (hex) {
+      const count = Number(hex[2]);
+      if (count < 1) throw new SettError(`sett: "${t}" has no threads`);
+      return { count, diffuse: hex[1] };
+    }
     const m = /^([A-Za-z]+)(\d+)$/.exec(t);
-    if (!m) throw new SettError(`sett: "${t}" is not a colour name followed by a thread count, like "R24"`);
-    const colour = palette[m[1]];
+    if (!m) throw new SettError(`sett: "${t}" is not a colour name followed by a thread count, like "R24" (or a colour and its count, like "#1a2b3c×24")`);
+    const colour = Object.hasOwn(palette, m[1]) ? palette[m[1]] : undefined;
     if (!colour) throw new SettError(`sett: "${m[1]}" in "${t}" is not in the palette (${Object.keys(palette).join(', ')})`);
     const count = Number(m[2]);
     if (count < 1) throw new SettError(`sett: "${t}" has no threads`);

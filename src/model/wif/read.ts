@@ -270,6 +270,16 @@ export function readWif(text: string, file: string): WifDraft {
 
   const palette = readPalette(ctx, ini);
   const draft: WifDraft = { file, ends, picks, shafts, treadles, risingShed: weaving.rising, from: useLift ? 'liftplan' : 'treadling', drawdown: dd, problems };
+  // The file's own parts, as written, for an editor to open (the drawdown above is what they weave).
+  const listOf = (m: Lists, n: number, upTo = Infinity): number[][] =>
+    Array.from({ length: n }, (_, k) => (m.get(k + 1)?.value ?? []).filter((v) => v <= upTo));
+  draft.threading = listOf(threading, ends);
+  if (useLift) {
+    draft.liftplan = listOf(lift, picks);
+  } else {
+    draft.tieup = listOf(tieup, treadles);
+    draft.treadling = listOf(treadling, picks, treadles);
+  }
   if (header.title !== undefined) draft.title = header.title;
   if (header.sourceProgram !== undefined) draft.sourceProgram = header.sourceProgram;
   for (const side of ['WARP', 'WEFT'] as const) {

@@ -47,6 +47,18 @@ export interface WifDraft {
   from: 'treadling' | 'liftplan';
   /** pick 1 first (rows[0]), end 1 leftmost (rows[j][0]); 1 = warp on top. */
   drawdown: WeavePattern;
+  /**
+   * The file's own draft as written, so an editor can open it as the weaver drew it (readWif always
+   * fills these; optional for drafts made by hand). Each list is ascending, empty for none.
+   * threading[i]: the shafts of end i + 1 (length = ends). When `from` is 'treadling': tieup[t - 1],
+   * the shafts treadle t moves (length = treadles), and treadling[j], the treadles pressed at pick
+   * j + 1 (length = picks). When `from` is 'liftplan': liftplan[j], the shafts moved at pick j + 1
+   * (length = picks). Moved shafts rise on a rising shed and sink on a sinking one (`risingShed`).
+   */
+  threading?: number[][];
+  tieup?: number[][];
+  treadling?: number[][];
+  liftplan?: number[][];
   /** sRGB '#rrggbb' per end / per pick when the file gives colours (else undefined). */
   warpColours?: string[];
   weftColours?: string[];
