@@ -1,7 +1,7 @@
 // The swatch beside the draft: the drawdown painted in thread colours, as the cloth would look
 // from the face: the end's colour where the warp is up, the pick's colour where the weft is. The
 // weave repeats on its own size and each colour list on its own length (like a warping plan), so
-// the swatch shows a few repeats of both. A thread's last pixel row or column is shaded a little,
+// the swatch shows two repeats of the weave and a whole colour repeat where they fit. A thread's last pixel row or column is shaded a little,
 // so neighbouring threads of one colour stay apart. Redrawn whole on each edit: it is small.
 
 /** CSS size of the swatch, px. */
@@ -55,8 +55,10 @@ export class Swatch {
     const picks = rows.length;
     const ends = rows[0]?.length ?? 0;
     if (ends === 0 || picks === 0) return;
-    // A few repeats across: threads of 2..12 px, at least two repeats of the larger side where they fit.
-    const t = Math.max(2, Math.min(12, Math.floor(SWATCH_SIZE / (2 * Math.max(ends, picks)))));
+    // Threads of 1..12 px: two repeats of the weave and one of each colour plan where they fit (a
+    // tartan's sett is much longer than its twill), as much of them as fits where they do not.
+    const span = Math.max(2 * Math.max(ends, picks), warp.length, weft.length);
+    const t = Math.max(1, Math.min(12, Math.floor(SWATCH_SIZE / span)));
     this.threadPx = t;
     const shade = t >= 4 ? 0.22 : 0;
     const warpPx = warp.map((c) => [packed(c), packed(c, shade)] as const);
