@@ -300,6 +300,11 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
     return this.fabricUniforms.fabricWash.value;
   }
 
+  /** The garment's uv range that the wash spans (see setWash). */
+  get washBounds(): UvBounds {
+    return { ...this._washBounds };
+  }
+
   /**
    * Fade the warp's indigo where a wash map says so (its red channel: 0 raw, 1 fully washed; a
    * colour map's red is its value). `bounds` is the garment's uv range that the texture spans

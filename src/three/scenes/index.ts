@@ -207,9 +207,9 @@ export function roomEnvironment(renderer: THREE.WebGLRenderer): THREE.Texture {
     pmrem.dispose();
     roomEnvironments.set(renderer, target);
     const made = target;
+    // Its GL objects went with the lost context: forget it (a dispose would delete them in the new one).
     renderer.domElement.addEventListener?.('webglcontextrestored', () => {
       if (roomEnvironments.get(renderer) === made) roomEnvironments.delete(renderer);
-      made.dispose();
     }, { once: true });
   }
   return target.texture;
