@@ -5,11 +5,13 @@ export CHROMIUM_PATH ?= $(shell command -v chromium || command -v chromium-brows
 
 .PHONY: studio test deps chromium bless typecheck
 
-node_modules/.installed: package.json package-lock.json
+# npm writes node_modules/.package-lock.json on every install: a clone whose node_modules is
+# already installed (by npm ci or npm install, after the lock file changed) installs nothing.
+node_modules/.package-lock.json: package.json package-lock.json
 	npm ci --no-audit --no-fund
 	touch $@
 
-deps: node_modules/.installed
+deps: node_modules/.package-lock.json
 
 chromium:
 	@if [ -n "$$CHROMIUM_PATH" ] && [ -x "$$CHROMIUM_PATH" ]; then :; \

@@ -353,7 +353,7 @@ describe('weft bench quality on the yarn-dyed presets (--quick, analytic and ssa
 
   beforeAll(async () => {
     const out = mkdtempSync(join(tmpdir(), 'weft-bench-yarn-'));
-    const args = ['bench', 'quality', '--quick', '--presets', YARN_DYED.join(','), '--modes', 'analytic,ssaa4', '--dolly-scenes', 'none', '--no-grids', '--out', out];
+    const args = ['bench', 'quality', '--quick', '--presets', YARN_DYED.join(','), '--modes', 'analytic,ssaa4', '--dolly-scenes', 'none', '--sweep', '0', '--no-grids', '--out', out];
     code = await new Promise<number | null>((resolve, reject) => {
       const child = spawn(process.execPath, [BIN, ...args], { cwd: ROOT });
       child.stderr.on('data', (d: Buffer) => (stderr += d.toString()));

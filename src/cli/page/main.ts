@@ -51,7 +51,7 @@ function start(): void {
   renderer.setPixelRatio(1);
   renderer.outputColorSpace = THREE.SRGBColorSpace;
   renderer.shadowMap.enabled = true;
-  renderer.shadowMap.type = THREE.PCFSoftShadowMap;
+  renderer.shadowMap.type = THREE.PCFShadowMap; // three 0.187 soft-filters PCF; PCFSoftShadowMap is gone (and warns)
 
   // Renders run one at a time: they share the renderer and the canvas.
   let queue: Promise<unknown> = Promise.resolve();
