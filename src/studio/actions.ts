@@ -26,7 +26,8 @@ export function documentWithWif(doc: StudioDocument, text: string, fileName: str
     name,
     draft: draftFromWif(wif),
     colourways: { list: [colourwayOf(woven.params, name)], active: 0 },
-    density: { endsPerCm: density.endsPerCm, picksPerCm: density.picksPerCm },
+    // Rounded: a file's spacing in inches or decipoints comes back with float noise (22.000000000021874).
+    density: { endsPerCm: +density.endsPerCm.toPrecision(6), picksPerCm: +density.picksPerCm.toPrecision(6) },
   };
 }
 
