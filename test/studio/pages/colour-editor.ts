@@ -1,5 +1,5 @@
 // The colour editor test page: mounts the editor in a studio-like panel on the tartan preset's
-// colourway and records what it reports, for test/studio/colour-editor.test.ts to read.
+// colourway and records what it reports, for test/studio/components.test.ts to read.
 import { presets } from '../../../src/model/presets.ts';
 import { ColourEditor } from '../../../src/studio/colours/ColourEditor.ts';
 import { colourwaysOf, type Colourways } from '../../../src/studio/colourways.ts';
