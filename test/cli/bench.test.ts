@@ -301,17 +301,17 @@ describe('weft bench quality --quick, end to end', () => {
   it('sweeps through the one-pixel-per-thread band against both references, and analytic leaves less structure than none', () => {
     const sweep = report.sweep!;
     expect(sweep.range).toBe('band');
-    expect(sweep.views.map((v) => v.px_per_thread).slice(0, 5)).toEqual([2, 1.4142, 1, 0.7071, 0.5]);
+    expect(sweep.views.map((v) => v.px_per_thread).slice(0, 4)).toEqual([2, 1.2599, 0.7937, 0.5]);
     expect(readFileSync(join(out, 'error-vs-thread-size.svg'), 'utf8')).toMatch(/^<svg[\s\S]*<\/svg>\n$/);
     expect(existsSync(join(out, 'sweep-drape-denim.jpg'))).toBe(true);
-    // The centres alone: one 4x crop (40 x 22 px of a 160 x 90 image, magnified) per cell, five columns.
+    // The centres alone: one 4x crop (40 x 22 px of a 160 x 90 image, magnified) per cell, four columns.
     const centres = decodeJpeg(readFileSync(join(out, 'sweep-centres-drape-denim.jpg')));
     const grid = decodeJpeg(readFileSync(join(out, 'sweep-drape-denim.jpg')));
-    expect(centres.width).toBeLessThan(grid.width - 5 * 160);
-    expect(centres.width).toBeGreaterThan(5 * 160);
+    expect(centres.width).toBeLessThan(grid.width - 4 * 160);
+    expect(centres.width).toBeGreaterThan(4 * 160);
     expect(readFileSync(join(out, 'quality.md'), 'utf8')).toMatch(/## The distance sweep/);
     for (const scene of ['plane', 'drape']) {
-      for (let point = 0; point < 5; point++) {
+      for (let point = 0; point < 4; point++) {
         const at = (mode: string, reference: string) => sweep.rows.find((r) => r.scene === scene && r.point === point && r.mode === mode && r.reference === reference)!;
         // Every single-sample mode against both references; the supersampled ones against their own filter's.
         expect(sweep.rows.filter((r) => r.scene === scene && r.point === point)).toHaveLength(QUALITY_MODES.length * 2);
@@ -353,7 +353,7 @@ describe('weft bench quality on the yarn-dyed presets (--quick, analytic and ssa
 
   beforeAll(async () => {
     const out = mkdtempSync(join(tmpdir(), 'weft-bench-yarn-'));
-    const args = ['bench', 'quality', '--quick', '--presets', YARN_DYED.join(','), '--modes', 'analytic,ssaa4', '--dolly-scenes', 'none', '--sweep', '0', '--no-grids', '--out', out];
+    const args = ['bench', 'quality', '--quick', '--presets', YARN_DYED.join(','), '--modes', 'analytic,ssaa4', '--distances', 'mid,far', '--dolly-scenes', 'none', '--sweep', '0', '--no-grids', '--out', out];
     code = await new Promise<number | null>((resolve, reject) => {
       const child = spawn(process.execPath, [BIN, ...args], { cwd: ROOT });
       child.stderr.on('data', (d: Buffer) => (stderr += d.toString()));

@@ -254,6 +254,61 @@ describe('studio', () => {
     expect(s.messages).toEqual([]);
   }, 300000);
 
+  it('waves the cloth with Animate, and splits the view with the seed paper\'s method in one click', async () => {
+    const positions = () => page.evaluate(() => window.weftStudio.testing.positionSum());
+    const rest = await positions();
+    await page.click('#animate');
+    expect(await page.getAttribute('#animate', 'aria-pressed')).toBe('true');
+    await expect.poll(async () => Math.abs((await positions()) - rest), { timeout: 60000, interval: 500 }).toBeGreaterThan(0.05);
+    await page.click('#animate');
+    expect(await page.evaluate(() => window.weftStudio.studio.doc.scene.animate)).toBe(false);
+    await expect.poll(() => page.evaluate(() => window.weftStudio.cloth?.moving), { timeout: 60000, interval: 500 }).toBe(false);
+
+    const single = await s.canvasShot();
+    const programs = await s.programs();
+    await page.click('#compare');
+    expect(await page.isVisible('#compare-labels')).toBe(true);
+    expect(await page.textContent('#compare-labels')).toMatch(/Seed paper: LOD \+ prefilter.*Weft: analytic/);
+    const split = await s.canvasShot();
+    await page.click('#compare');
+    const again = await s.canvasShot();
+    /** Mean absolute RGB difference over the left or right half (2 px off the seam). */
+    const half = (a: RgbaImage, b: RgbaImage, right: boolean) => {
+      let sum = 0;
+      let n = 0;
+      for (let y = 0; y < a.height; y++) {
+        for (let x = right ? Math.ceil(a.width / 2) + 2 : 0; x < (right ? a.width : Math.floor(a.width / 2) - 2); x++) {
+          const i = (y * a.width + x) * 4;
+          for (let c = 0; c < 3; c++) sum += Math.abs(a.data[i + c]! - b.data[i + c]!);
+          n += 3;
+        }
+      }
+      return sum / n;
+    };
+    // The right half is Weft's view as before, within what two frames of the still view differ by;
+    // the left half is the seed's, another program, and differs more.
+    const noise = Math.max(half(again, single, true), half(again, single, false));
+    expect(half(split, single, true)).toBeLessThan(noise + 0.5);
+    expect(half(split, single, false)).toBeGreaterThan(half(split, single, true) + 0.5);
+    expect(await s.programs()).toBeGreaterThan(programs);
+    expect(await page.isVisible('#compare-labels')).toBe(false);
+    expect(s.messages).toEqual([]);
+  }, 300000);
+
+  it('keeps the orbit above the floor', async () => {
+    const box = (await page.locator('#view').boundingBox())!;
+    const view = () => page.evaluate(() => window.weftStudio.viewport.view!);
+    // From the bottom-left corner of the view (the floor, not the cloth), drag far up: the camera would swing under the floor.
+    await page.mouse.move(box.x + 10, box.y + box.height - 10);
+    await page.mouse.down();
+    for (let k = 1; k <= 6; k++) await page.mouse.move(box.x + 10, box.y + box.height - 10 - 60 * k);
+    await page.mouse.up();
+    const v = await view();
+    expect(v.position[1]).toBeGreaterThanOrEqual(v.target[1] - 1e-6);
+    expect(v.position[1]).toBeGreaterThan(0);
+    expect(s.messages).toEqual([]);
+  }, 300000);
+
   it('lays out for a 390 x 844 phone: the canvas takes at least half the screen, no control overlaps another', async () => {
     await page.setViewportSize({ width: 390, height: 844 });
     await page.waitForTimeout(800);

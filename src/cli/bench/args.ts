@@ -53,7 +53,7 @@ export function defineQualityOptions(cmd: Command): Command {
     .option('--dolly-width <px>', 'dolly frame width (default 160)')
     .option('--dolly-height <px>', 'dolly frame height (default 90)')
     .option('--dolly-ref-ssaa <n>', 'reference sequence samples per axis (default 8; --quick 6)')
-    .option('--sweep <n>', 'distances of the distance sweep, 0 for none (default 12; --quick 5)')
+    .option('--sweep <n>', 'distances of the distance sweep, 0 for none (default 12; --quick 4)')
     .option('--sweep-range <range>', `${sweepRanges.join(' or ')}: from the near distance to the far one, or from 2 to 0.5 px per thread (default near-far; --quick band)`)
     .option('--no-grids', 'skip the image grids');
 }

@@ -99,7 +99,7 @@ export const QUALITY_QUICK: Readonly<Omit<QualityBenchOptions, 'out'>> = Object.
   dollyWidth: 160,
   dollyHeight: 90,
   dollyRefSsaa: 6,
-  sweepCount: 5,
+  sweepCount: 4,
   sweepRange: 'band',
   grids: true,
 });
