@@ -78,8 +78,11 @@ const viewport = new Viewport(canvas, material, {
     });
   },
   beforeRender: () => {
-    cloth?.update();
-    return cloth?.moving ?? false;
+    if (!cloth) return false;
+    const applied = cloth.frames;
+    cloth.update();
+    // Draw while it moves, and the last frame it sends as it comes to rest.
+    return cloth.moving || cloth.frames !== applied;
   },
 });
 

@@ -84,7 +84,9 @@ describe('studio', () => {
     await s.clickCell('threading', 1, 0);
     expect(await pattern()).not.toBe(afterTieup.pattern);
     const afterThreading = await s.canvasShot();
+    const swatchThreading = await s.partShot('swatch');
     expect(difference(afterThreading, afterTieup.view)).toBeGreaterThan(2);
+    expect(difference(swatchThreading, afterTieup.swatch)).toBeGreaterThan(1);
 
     const sett = page.locator('[data-colour-plan="warp"] [data-field="sett"]');
     await sett.fill('R4 W4');
@@ -92,6 +94,7 @@ describe('studio', () => {
     await expect.poll(() => page.evaluate(() => window.weftStudio.material.fabric.warpColours?.map((c) => c.count))).toEqual([4, 4]);
     const afterColours = await s.canvasShot();
     expect(difference(afterColours, afterThreading)).toBeGreaterThan(2);
+    expect(difference(await s.partShot('swatch'), swatchThreading)).toBeGreaterThan(1);
     expect(await s.programs()).toBe(programs);
     expect(s.messages).toEqual([]);
   });
@@ -231,6 +234,7 @@ describe('studio', () => {
 
   it('lets the user drag the draped cloth, which settles again', async () => {
     await page.selectOption('#scene', 'drape');
+    await page.click('[data-distance="far"]');
     await page.waitForTimeout(500);
     const before = await s.canvasShot();
     const grab = await page.evaluate(() => window.weftStudio.testing.hemPoint());
@@ -244,6 +248,8 @@ describe('studio', () => {
     }
     await page.waitForTimeout(400);
     expect(await page.evaluate(() => window.weftStudio.viewport.resolutionShare)).toBe(0.5);
+    // While it moves, the readout gives the frame time and says the view is at half resolution.
+    await expect.poll(() => page.textContent('#frame-time')).toMatch(/^\d+(\.\d)? ms \(\d+ fps\)( · moving: half resolution| · idle)?$/);
     const dragged = await positions();
     expect(Math.abs(dragged - rest)).toBeGreaterThan(0.05);
     const during = await s.canvasShot();
@@ -272,11 +278,11 @@ describe('studio', () => {
     const split = await s.canvasShot();
     await page.click('#compare');
     const again = await s.canvasShot();
-    /** Mean absolute RGB difference over the left or right half (2 px off the seam). */
+    /** Mean absolute RGB difference over the left or right half (2 px off the seam), above the labels and the frame-time readout. */
     const half = (a: RgbaImage, b: RgbaImage, right: boolean) => {
       let sum = 0;
       let n = 0;
-      for (let y = 0; y < a.height; y++) {
+      for (let y = 0; y < a.height - 48; y++) {
         for (let x = right ? Math.ceil(a.width / 2) + 2 : 0; x < (right ? a.width : Math.floor(a.width / 2) - 2); x++) {
           const i = (y * a.width + x) * 4;
           for (let c = 0; c < 3; c++) sum += Math.abs(a.data[i + c]! - b.data[i + c]!);
@@ -313,17 +319,33 @@ describe('studio', () => {
     await page.setViewportSize({ width: 390, height: 844 });
     await page.waitForTimeout(800);
     writeFileSync(join(SHOTS, 'phone.png'), await page.screenshot());
+    // The panel scrolled through, a screenful at a time: each position's visible controls measured.
     const layout = await page.evaluate(() => {
+      const panel = document.getElementById('panel')!;
+      for (const d of panel.querySelectorAll('details')) d.open = true; // every section's controls
       const view = document.getElementById('view')!.getBoundingClientRect();
+      const overlaps: string[] = [];
+      const outside: string[] = [];
+      let controls = 0;
+      for (let top = 0; top < panel.scrollHeight; top += panel.clientHeight) {
+      panel.scrollTop = top;
       const boxes: { what: string; r: DOMRect }[] = [];
       for (const el of document.querySelectorAll<HTMLElement>('button, input, select, canvas[data-part], summary')) {
         if (el.id === 'view' || el.hidden || el.closest('[hidden]')) continue;
-        const r = el.getBoundingClientRect();
+        // The part of the control its scrolling containers show (the panel scrolls under the toolbar).
+        let r = el.getBoundingClientRect();
+        for (let p = el.parentElement; p; p = p.parentElement) {
+          const style = getComputedStyle(p);
+          if (style.overflowX === 'visible' && style.overflowY === 'visible') continue;
+          const c = p.getBoundingClientRect();
+          const left = Math.max(r.left, c.left);
+          const top = Math.max(r.top, c.top);
+          r = new DOMRect(left, top, Math.max(0, Math.min(r.right, c.right) - left), Math.max(0, Math.min(r.bottom, c.bottom) - top));
+        }
         if (r.width === 0 || r.height === 0) continue;
         if (el.closest('details:not([open])') && el.tagName !== 'SUMMARY') continue;
         boxes.push({ what: el.id || el.dataset.part || el.dataset.action || el.textContent?.trim().slice(0, 20) || el.tagName, r });
       }
-      const overlaps: string[] = [];
       for (let i = 0; i < boxes.length; i++) {
         for (let j = i + 1; j < boxes.length; j++) {
           const a = boxes[i]!.r;
@@ -333,11 +355,14 @@ describe('studio', () => {
           if (w > 1 && h > 1) overlaps.push(`${boxes[i]!.what} / ${boxes[j]!.what}`);
         }
       }
-      const outside = boxes.filter((b) => b.r.left < -1 || b.r.right > innerWidth + 1).map((b) => b.what);
-      return { canvas: view.width * view.height, screen: innerWidth * innerHeight, overlaps, outside, controls: boxes.length };
+      outside.push(...boxes.filter((b) => b.r.left < -1 || b.r.right > innerWidth + 1).map((b) => b.what));
+      controls += boxes.length;
+      }
+      panel.scrollTop = 0;
+      return { canvas: view.width * view.height, screen: innerWidth * innerHeight, overlaps: [...new Set(overlaps)], outside: [...new Set(outside)], controls };
     });
     expect(layout.canvas / layout.screen).toBeGreaterThanOrEqual(0.5);
-    expect(layout.controls).toBeGreaterThan(20);
+    expect(layout.controls).toBeGreaterThan(40);
     expect(layout.overlaps).toEqual([]);
     expect(layout.outside).toEqual([]);
     expect(s.messages).toEqual([]);

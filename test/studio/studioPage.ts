@@ -54,6 +54,9 @@ export async function studioPage(harness: Harness, size: { width: number; height
   page.on('console', (m) => (m.type() === 'error' || m.type() === 'warning') && messages.push(`${m.type()}: ${m.text()}`));
   await page.goto(new URL('/index.html', harness.url).href);
   await ready(page);
+  // The frame-time readout changes from one moment to the next: kept out of the canvas shots.
+  const hideReadout = () => page.addStyleTag({ content: '#frame-time { visibility: hidden; }' });
+  await hideReadout();
   // The studio draws on demand: wait until what changed has been drawn, and one frame more.
   const drawn = () =>
     page.waitForFunction(() => !window.weftStudio.viewport.drawPending, null, { timeout: 120000 }).then(() => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))));
@@ -81,6 +84,7 @@ export async function studioPage(harness: Harness, size: { width: number; height
       if (url === undefined) await page.reload();
       else await page.goto(url);
       await ready(page);
+      await hideReadout();
     },
   };
   return { page, studio: handle };
