@@ -55,6 +55,18 @@ export function lightingOf(doc: StudioDocument): LightingChoice {
   return { lighting: s.lighting, keyAzimuthDeg: s.keyAzimuthDeg, keyElevationDeg: s.keyElevationDeg, background: s.background };
 }
 
+/**
+ * Deep equality of two documents. A change spreads the document, so what it did not touch is the
+ * same object and compares at once: a slider move never walks a 1024-end draft.
+ */
+function sameValue(a: unknown, b: unknown): boolean {
+  if (a === b) return true;
+  if (typeof a !== 'object' || typeof b !== 'object' || a === null || b === null || Array.isArray(a) !== Array.isArray(b)) return false;
+  const ka = Object.keys(a);
+  if (ka.length !== Object.keys(b).length) return false;
+  return ka.every((k) => sameValue((a as Record<string, unknown>)[k], (b as Record<string, unknown>)[k]));
+}
+
 function message(e: unknown): string {
   return e instanceof Error ? e.message : String(e);
 }
@@ -109,7 +121,7 @@ export class Studio {
     try {
       doc = next(prev);
       // A change that changes nothing (a field's change event after its value was taken) is no undo step.
-      if (!opts.force && (doc === prev || JSON.stringify(doc) === JSON.stringify(prev))) return true;
+      if (!opts.force && sameValue(doc, prev)) return true;
       this.show(doc, prev, opts.applyView === true);
     } catch (e) {
       try {
@@ -178,7 +190,7 @@ export class Studio {
     if (m.footprintSlices !== doc.quality.footprintSlices) m.footprintSlices = doc.quality.footprintSlices as typeof m.footprintSlices;
     if (m.footprintFilter !== doc.quality.footprintFilter) m.footprintFilter = doc.quality.footprintFilter;
     if (!sceneChanged) {
-      if (JSON.stringify(lightingOf(doc)) !== JSON.stringify(lightingOf(prev!))) this.viewport.setLighting(lightingOf(doc));
+      if (!sameValue(lightingOf(doc), lightingOf(prev!))) this.viewport.setLighting(lightingOf(doc));
       if (applyView) this.viewport.setView(doc.view, 'far');
       if (prev!.scene.animate !== doc.scene.animate) this.onAnimate?.(doc.scene.animate);
     }

@@ -277,7 +277,7 @@ export class Viewport {
     }
   }
 
-  /** One frame of the viewport as it is now (the render loop's body; a snapshot calls it too). */
+  /** Draws the viewport as it is now: the render loop calls it when something changed or moves. */
   renderFrame(): void {
     const scene = this.current;
     if (!scene || this.lost) return;
