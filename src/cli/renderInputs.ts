@@ -1,16 +1,18 @@
 /**
- * `weft render`'s wash and garment inputs: --wash (a seed, or a PNG / JPEG wash map), --wash-strength
- * and --garment (glTF, GLB or OBJ with uvs). Checked in two steps, both before the browser starts:
- * the option values and that the files exist, with the other options (`checkRenderInputs`, sync),
- * then the files' contents (`loadRenderInputs`, async: garments load through three's loaders, and a
- * wash map is validated against the uv range of what it will cover). `pageInputs` turns the result
+ * `weft render`'s wash and garment inputs: --wash (a seed, or a PNG / JPEG wash map), --wash-strength,
+ * --garment (glTF, GLB or OBJ with uvs) and its --up and --units. Checked in two steps, both before
+ * the browser starts: the option values and that the files exist, with the other options
+ * (`checkRenderInputs`, sync), then the files' contents (`loadRenderInputs`, async: a garment's size
+ * against GARMENT_MAX_BYTES before it is read, then it loads through three's loaders after
+ * garment.ts's checks, and a wash map is validated against the uv range of what it will cover). `pageInputs` turns the result
  * into the render page's FabricRenderParams fields. Messages come without the "weft render: "
  * prefix, which args.ts adds.
  */
 import { existsSync, readFileSync, statSync } from 'node:fs';
 import { dirname, resolve } from 'node:path';
+import { byteLimitProblem, GARMENT_MAX_BYTES } from '../model/limits.ts';
 import type { UvBounds, WashMap } from '../model/wash.ts';
-import { embedGltfBuffers, GarmentError, loadGarment, type GltfFileReader } from '../three/garment.ts';
+import { embedGltfBuffers, GarmentError, garmentUnits, garmentUps, loadGarment, type GarmentUnits, type GarmentUp, type GltfFileReader } from '../three/garment.ts';
 import { sceneWashLayout } from '../three/garmentScene.ts';
 import type { AnySceneName } from '../three/scenes/index.ts';
 import type { FabricRenderParams, WashMapJson } from './page/api.ts';
@@ -27,6 +29,15 @@ export interface GarmentRequest {
   path: string;
   data?: Uint8Array;
   uvBounds?: UvBounds;
+  /**
+   * The file's up axis and units: --up and --units as given, and once loadRenderInputs read the
+   * file, as loadGarment settled them (given, glTF's y-up metres, or guessed for an OBJ); the render
+   * page's garment field carries them so that it turns the garment as Node did, without guessing.
+   */
+  up?: GarmentUp;
+  units?: GarmentUnits;
+  /** Triangles, once loadRenderInputs read the file (for messages about the garment's size). */
+  triangles?: number;
 }
 
 export interface RenderInputs {
@@ -41,6 +52,10 @@ export interface RawRenderInputs {
   wash?: string;
   washStrength?: string;
   garment?: string;
+  /** --up: the garment file's up axis. */
+  up?: string;
+  /** --units: the garment file's units. */
+  units?: string;
 }
 
 export type InputsResult = { ok: true; inputs: RenderInputs } | { ok: false; error: string };
@@ -57,6 +72,15 @@ export function inputFileProblem(what: string, file: string, path: string): stri
 
 function message(e: unknown): string {
   return e instanceof Error ? e.message : String(e);
+}
+
+/** Why fs could not read `path`, in words and one line: "no such file /x/a.bin", "permission denied for /x/a.bin". */
+function readProblem(e: unknown, path: string): string {
+  const code = (e as NodeJS.ErrnoException | undefined)?.code;
+  if (code === 'ENOENT') return `no such file ${path}`;
+  if (code === 'EACCES' || code === 'EPERM') return `permission denied for ${path}`;
+  if (code === 'EISDIR') return `${path} is a directory`;
+  return message(e).replace(/\r\n|\r|\n/g, ' ');
 }
 
 /** Checks the values of --wash, --wash-strength and --garment, and that their files exist. */
@@ -84,19 +108,38 @@ export function checkRenderInputs(raw: RawRenderInputs, cwd: string): InputsResu
       return fail(`--wash must be an integer seed or a .png or .jpg wash map, got "${value}"`);
     }
   }
+  for (const [option, value, choices] of [['--up', raw.up, garmentUps], ['--units', raw.units, garmentUnits]] as const) {
+    if (value === undefined) continue;
+    if (raw.garment === undefined) return fail(`${option} needs --garment`);
+    if (!(choices as readonly string[]).includes(value)) return fail(`${option} must be one of ${choices.join(', ')}, got "${value}"`);
+  }
   if (raw.garment !== undefined) {
     if (!GARMENT_FILE.test(raw.garment)) return fail(`--garment must name a .glb, .gltf or .obj file, got "${raw.garment}"`);
     const path = resolve(cwd, raw.garment);
     const problem = inputFileProblem('garment file', raw.garment, path);
     if (problem) return fail(problem);
-    inputs.garment = { file: raw.garment, path };
+    inputs.garment = { file: raw.garment, path, ...(raw.up ? { up: raw.up as GarmentUp } : {}), ...(raw.units ? { units: raw.units as GarmentUnits } : {}) };
   }
   return { ok: true, inputs };
 }
 
-/** The CLI's reader of the files a .gltf names: relative to the .gltf's folder (fs's errors name the path). */
-function besideFile(path: string): GltfFileReader {
-  return (name) => readFileSync(resolve(dirname(path), name));
+/**
+ * The CLI's reader of the files a .gltf names: relative to the .gltf's folder (fs's errors name the
+ * path), each file's size added to `total` (the .gltf's own, to start) and checked against
+ * GARMENT_MAX_BYTES before it is read.
+ */
+function besideFile(path: string, file: string, total: { bytes: number }): GltfFileReader {
+  return (name) => {
+    const buffer = resolve(dirname(path), name);
+    total.bytes += statSync(buffer, { throwIfNoEntry: false })?.size ?? 0; // a missing file: the read below says so
+    const problem = byteLimitProblem(`garment file "${file}" with its buffers`, total.bytes, GARMENT_MAX_BYTES);
+    if (problem) throw new Error(problem);
+    try {
+      return readFileSync(buffer);
+    } catch (e) {
+      throw new Error(readProblem(e, buffer));
+    }
+  };
 }
 
 /**
@@ -108,18 +151,25 @@ export async function loadRenderInputs(inputs: RenderInputs, scene: AnySceneName
   const loaded: RenderInputs = { ...inputs };
   const warnings: string[] = [...(inputs.warnings ?? [])]; // e.g. a --wif draft's, from args.ts
   if (inputs.garment) {
-    const { file, path } = inputs.garment;
+    const { file, path, up, units } = inputs.garment;
     let data: Uint8Array;
+    const total = { bytes: 0 };
     try {
+      total.bytes = statSync(path).size;
+      const problem = byteLimitProblem(`garment file "${file}"`, total.bytes, GARMENT_MAX_BYTES);
+      if (problem) return fail(`${problem}; decimate it (e.g. Blender's Decimate modifier) or split it`);
       data = readFileSync(path);
     } catch (e) {
-      return fail(`cannot read garment file "${file}": ${message(e)}`);
+      // The file existed when checkRenderInputs looked; gone or unreadable since, stat or the read says why.
+      return fail(`cannot read garment file "${file}": ${readProblem(e, path)}`);
     }
     try {
-      data = embedGltfBuffers(data, file, besideFile(path));
-      const garment = await loadGarment(data, file);
+      data = embedGltfBuffers(data, file, besideFile(path, file, total));
+      const garment = await loadGarment(data, file, { ...(up ? { up } : {}), ...(units ? { units } : {}) });
+      const triangles = (garment.geometry.index?.count ?? garment.geometry.getAttribute('position').count) / 3;
       garment.geometry.dispose();
-      loaded.garment = { ...inputs.garment, data, uvBounds: garment.uvBounds };
+      loaded.garment = { ...inputs.garment, data, uvBounds: garment.uvBounds, up: garment.up, units: garment.units, triangles };
+      warnings.push(...garment.warnings);
     } catch (e) {
       return fail(e instanceof GarmentError ? `bad garment: ${e.message}` : `cannot load garment "${file}": ${message(e)}`);
     }
@@ -144,8 +194,12 @@ export function washMapJson(map: WashMap, strength?: number): WashMapJson {
   return { width: map.width, height: map.height, data: Buffer.from(bytes).toString('base64'), bounds: { ...map.bounds }, ...(strength === undefined ? {} : { strength }) };
 }
 
-/** The render page's `wash` and `garment` for `inputs` (after loadRenderInputs). */
-export function pageInputs(inputs: RenderInputs): Pick<FabricRenderParams, 'wash' | 'garment'> {
+/**
+ * The render page's `wash` and `garment` for `inputs` (after loadRenderInputs). With `garmentUrl`
+ * (where the harness serves the garment's bytes: Harness.serveBytes) the page fetches the garment
+ * from there; without it the bytes travel as base64.
+ */
+export function pageInputs(inputs: RenderInputs, garmentUrl?: string): Pick<FabricRenderParams, 'wash' | 'garment'> {
   const out: Pick<FabricRenderParams, 'wash' | 'garment'> = {};
   const { wash, garment } = inputs;
   if (wash?.kind === 'seed') {
@@ -156,7 +210,9 @@ export function pageInputs(inputs: RenderInputs): Pick<FabricRenderParams, 'wash
   }
   if (garment) {
     if (!garment.data) throw new Error(`pageInputs: garment "${garment.file}" has not been read (loadRenderInputs)`);
-    out.garment = { fileName: garment.file, base64: Buffer.from(garment.data).toString('base64') };
+    const bytes = garmentUrl !== undefined ? { url: garmentUrl } : { base64: Buffer.from(garment.data).toString('base64') };
+    // The settled up axis and units (given, glTF's, or the guess made in Node): the page applies them without guessing again.
+    out.garment = { fileName: garment.file, ...bytes, ...(garment.up ? { up: garment.up } : {}), ...(garment.units ? { units: garment.units } : {}) };
   }
   return out;
 }

@@ -4,7 +4,8 @@
 // names the file and what is wrong with it; none of them changes the studio's state.
 import type * as THREE from 'three';
 import type { UvBounds } from '../model/index.ts';
-import { washImageFormat, type WashPixels } from '../model/washImage.ts';
+import { byteLimitProblem, GARMENT_MAX_BYTES, IMAGE_MAX_BYTES, JSON_MAX_BYTES, WIF_MAX_BYTES } from '../model/limits.ts';
+import { checkWashImageHeader, type WashPixels } from '../model/washImage.ts';
 import { embedGltfBuffers, loadGarment } from '../three/garment.ts';
 
 /** A file as the studio keeps it: its name and bytes (what IndexedDB stores for a reload). */
@@ -17,11 +18,21 @@ export interface LoadedGarment {
   name: string;
   geometry: THREE.BufferGeometry;
   uvBounds: UvBounds;
-  /** "1 mesh, computed vertex normals": what the status line says after loading. */
+  /** "1 mesh, computed vertex normals", then loadGarment's warnings: what the status line says after loading. */
   summary: string;
 }
 
+/** Throws naming the file when it is over `limit` bytes: checked before any byte is read. */
+function checkFileSize(file: File, limit: number): void {
+  const problem = byteLimitProblem(file.name, file.size, limit);
+  if (problem) throw new Error(problem);
+}
+
+/** The garment files' bytes (a garment and its buffers), refused before reading when over GARMENT_MAX_BYTES together. */
 export async function fileBytes(files: readonly File[]): Promise<NamedBytes[]> {
+  const total = files.reduce((sum, f) => sum + f.size, 0);
+  const problem = byteLimitProblem(files.length === 1 ? files[0]!.name : `${files.length} garment files together`, total, GARMENT_MAX_BYTES);
+  if (problem) throw new Error(problem);
   return Promise.all(files.map(async (f) => ({ name: f.name, bytes: new Uint8Array(await f.arrayBuffer()) })));
 }
 
@@ -36,14 +47,15 @@ export async function readGarment(files: readonly NamedBytes[]): Promise<LoadedG
   const data = embedGltfBuffers(file.bytes, file.name, (name) => others.get(name.split('/').pop()!));
   const loaded = await loadGarment(data, file.name);
   const meshes = `${loaded.meshCount} mesh${loaded.meshCount > 1 ? 'es' : ''}`;
-  return { name: file.name, geometry: loaded.geometry, uvBounds: loaded.uvBounds, summary: [meshes, ...loaded.notes].join(', ') };
+  return { name: file.name, geometry: loaded.geometry, uvBounds: loaded.uvBounds, summary: [[meshes, ...loaded.notes].join(', '), ...loaded.warnings].join('; ') };
 }
 
 /** A wash map file's pixels, decoded by the browser as stored (no colour management). */
 export async function readWashImage(file: File): Promise<WashPixels> {
+  checkFileSize(file, IMAGE_MAX_BYTES);
   const bytes = new Uint8Array(await file.arrayBuffer());
   if (bytes.length === 0) throw new Error(`${file.name} is empty (0 bytes)`);
-  washImageFormat(bytes, file.name);
+  checkWashImageHeader(bytes, file.name);
   let bitmap: ImageBitmap;
   try {
     bitmap = await createImageBitmap(file, { colorSpaceConversion: 'none', premultiplyAlpha: 'none' });
@@ -60,6 +72,7 @@ export async function readWashImage(file: File): Promise<WashPixels> {
 
 /** A text file's contents, with a message naming the file when it is not text. */
 export async function readText(file: File): Promise<string> {
+  checkFileSize(file, /\.wif$/i.test(file.name) ? WIF_MAX_BYTES : JSON_MAX_BYTES);
   const bytes = new Uint8Array(await file.arrayBuffer());
   if (bytes.length === 0) throw new Error(`${file.name} is empty (0 bytes)`);
   try {

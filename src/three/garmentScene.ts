@@ -7,8 +7,10 @@
  *   const garment = await loadGarment(bytes, 'skirt.glb');
  *   const built = buildGarmentScene(garment.geometry, material, { distance: 'far', aspect, renderer });
  *
- * `far` shows the whole garment; `mid` and `near` look at the point of its surface seen at the
- * centre of the far view from 0.9 and 0.3 bounding radii away.
+ * `far` shows the whole garment; `mid` and `near` look at a point of its surface seen near the
+ * centre of the far view from 0.9 and 0.3 bounding radii away: the centre's, when the surface there
+ * faces the view, else the best-facing of a few points around it (a centre ray that passes through
+ * a sleeve or waist opening, or meets the cloth edge-on, would frame the background).
  */
 import * as THREE from 'three';
 import { washHeightFor, type UvBounds } from '../model/wash.ts';
@@ -46,6 +48,17 @@ const SUN_DIRECTION = new THREE.Vector3(-1.6, 2.6, 1.8).normalize();
 const CLOSE_RADII: Record<Exclude<Distance, 'far'>, number> = { mid: 0.9, near: 0.3 };
 /** Margin around the bounding sphere in the far view. */
 const FAR_MARGIN = 1.05;
+/**
+ * Where the close views look for the surface they frame: points of the far view (normalized device
+ * coordinates), the centre first; the first whose surface faces the ray (|cos| >= FACING) is taken,
+ * else the one that faces it most, less PROBE_OFF_CENTRE per unit off the centre.
+ */
+const PROBES: ReadonlyArray<readonly [number, number]> = [
+  [0, 0], [0.2, 0], [-0.2, 0], [0, 0.2], [0, -0.2],
+  [0.4, 0], [-0.4, 0], [0, 0.4], [0, -0.4], [0.3, 0.3], [-0.3, 0.3], [0.3, -0.3], [-0.3, -0.3],
+];
+const FACING = 0.5;
+const PROBE_OFF_CENTRE = 0.3;
 
 /**
  * Builds a fabric scene around `geometry` (not copied). dispose() frees what buildScene made, never
@@ -90,11 +103,11 @@ function frameCamera(camera: THREE.PerspectiveCamera, mesh: THREE.Mesh, sphere: 
   let position = farPosition;
   let target = sphere.center.clone();
   if (distance !== 'far') {
-    mesh.updateMatrixWorld(true);
-    const ray = new THREE.Raycaster(farPosition, VIEW_DIRECTION.clone().negate());
-    const hit = ray.intersectObject(mesh, false)[0];
-    if (hit) target = hit.point;
-    position = target.clone().addScaledVector(VIEW_DIRECTION, CLOSE_RADII[distance] * r);
+    const found = closeTarget(camera, mesh, farPosition, sphere.center);
+    // Back along the ray towards the far camera: nothing of the garment lies between.
+    const towardsCamera = found ? found.direction.clone().negate() : VIEW_DIRECTION;
+    if (found) target = found.point;
+    position = target.clone().addScaledVector(towardsCamera, CLOSE_RADII[distance] * r);
   }
   camera.position.copy(position);
   camera.lookAt(target);
@@ -104,4 +117,27 @@ function frameCamera(camera: THREE.PerspectiveCamera, mesh: THREE.Mesh, sphere: 
   camera.name = `garment-${distance}`;
   camera.updateProjectionMatrix();
   camera.updateMatrixWorld(true);
+}
+
+/** The surface point the close views frame (see PROBES) and the ray's direction to it, or null when every probe misses. */
+function closeTarget(camera: THREE.PerspectiveCamera, mesh: THREE.Mesh, farPosition: THREE.Vector3, center: THREE.Vector3): { point: THREE.Vector3; direction: THREE.Vector3 } | null {
+  mesh.updateMatrixWorld(true);
+  const far = new THREE.PerspectiveCamera(CAMERA_FOV, camera.aspect, 1e-3, 1e3);
+  far.position.copy(farPosition);
+  far.lookAt(center);
+  far.updateMatrixWorld(true);
+  const ray = new THREE.Raycaster();
+  const normal = new THREE.Vector3();
+  let best: { point: THREE.Vector3; direction: THREE.Vector3; score: number } | null = null;
+  for (const [x, y] of PROBES) {
+    ray.setFromCamera(new THREE.Vector2(x, y), far);
+    const hit = ray.intersectObject(mesh, false)[0];
+    if (!hit?.face) continue;
+    normal.copy(hit.face.normal).transformDirection(mesh.matrixWorld);
+    const facing = Math.abs(normal.dot(ray.ray.direction));
+    if (facing >= FACING) return { point: hit.point, direction: ray.ray.direction.clone() };
+    const score = facing - PROBE_OFF_CENTRE * Math.hypot(x, y);
+    if (!best || score > best.score) best = { point: hit.point, direction: ray.ray.direction.clone(), score };
+  }
+  return best;
 }

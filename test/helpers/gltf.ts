@@ -32,3 +32,25 @@ export function gltfQuad(opts: { uv?: boolean; nodes?: object[]; uri?: string } 
   return { json, bin };
 }
 
+/** The quad as a GLB: a 12-byte header, a JSON chunk padded with spaces, a BIN chunk padded with zeros. */
+export function glbQuad(): Uint8Array {
+  const { json, bin } = gltfQuad();
+  const pad = (n: number): number => (4 - (n % 4)) % 4;
+  const text = new TextEncoder().encode(JSON.stringify(json));
+  const jsonChunk = new Uint8Array(text.length + pad(text.length)).fill(0x20);
+  jsonChunk.set(text);
+  const binChunk = new Uint8Array(bin.length + pad(bin.length));
+  binChunk.set(bin);
+  const out = new Uint8Array(12 + 8 + jsonChunk.length + 8 + binChunk.length);
+  const view = new DataView(out.buffer);
+  view.setUint32(0, 0x46546c67, true);
+  view.setUint32(4, 2, true);
+  view.setUint32(8, out.length, true);
+  view.setUint32(12, jsonChunk.length, true);
+  view.setUint32(16, 0x4e4f534a, true);
+  out.set(jsonChunk, 20);
+  view.setUint32(20 + jsonChunk.length, binChunk.length, true);
+  view.setUint32(24 + jsonChunk.length, 0x004e4942, true);
+  out.set(binChunk, 28 + jsonChunk.length);
+  return out;
+}

@@ -5,6 +5,7 @@
 import type { Camera, Scene } from 'three';
 import type { UvBounds } from '../../model/wash.ts';
 import type { AaMode } from '../../model/modes.ts';
+import type { GarmentUnits, GarmentUp } from '../../three/garmentFrame.ts';
 
 export type ToneMappingName = 'none' | 'linear' | 'reinhard' | 'cineon' | 'aces' | 'agx' | 'neutral';
 
@@ -183,10 +184,18 @@ export interface WashMapJson {
   strength?: number;
 }
 
-/** A garment file's name (for messages) and contents, base64. */
+/**
+ * A garment file's name (for messages) and its contents: base64, or a URL on the page's own
+ * origin that serves the bytes (the CLI's way: a large file never passes through page.evaluate).
+ */
 export interface GarmentFileJson {
   fileName: string;
-  base64: string;
+  base64?: string;
+  url?: string;
+  /** The file's up axis (loadGarment's option; absent: y for glTF, guessed for OBJ). */
+  up?: GarmentUp;
+  /** The file's units (loadGarment's option; absent: metres for glTF, guessed for OBJ). */
+  units?: GarmentUnits;
 }
 
 /** Post-process anti-aliasing through three's passes: a 4-sample multisampled target, FXAA, SMAA. */

@@ -1,6 +1,6 @@
 /**
  * The fabric page scene's file inputs (FabricRenderParams in api.ts): an explicit wash map and a
- * garment file, both sent as base64 by `weft render --wash file.png` / `--garment file.glb`.
+ * garment file, sent by `weft render --wash file.png` / `--garment file.glb`.
  */
 import type { GarmentFileJson, WashMapJson } from './api.ts';
 import { checkUvBounds, type WashMap } from '../../model/wash.ts';
@@ -22,7 +22,18 @@ export function washMapFromJson(w: WashMapJson): WashMap {
   return scaleWash({ width, height, data: Float32Array.from(bytes, (b) => b / 255), bounds: w.bounds }, w.strength ?? 1);
 }
 
+/** The bytes of GarmentFileJson: fetched from its URL, or decoded from base64. */
+async function garmentBytes(g: GarmentFileJson): Promise<Uint8Array> {
+  if (g.url !== undefined) {
+    const response = await fetch(g.url);
+    if (!response.ok) throw new Error(`garment ${g.fileName}: the page could not fetch it (HTTP ${response.status})`);
+    return new Uint8Array(await response.arrayBuffer());
+  }
+  if (g.base64 !== undefined) return fromBase64(g.base64);
+  throw new Error(`garment ${g.fileName}: neither its contents (base64) nor a URL was given`);
+}
+
 /** Loads the garment of GarmentFileJson (throws GarmentError for a file Weft cannot use). */
-export function loadGarmentFile(g: GarmentFileJson): Promise<Garment> {
-  return loadGarment(fromBase64(g.base64), g.fileName);
+export async function loadGarmentFile(g: GarmentFileJson): Promise<Garment> {
+  return loadGarment(await garmentBytes(g), g.fileName, { ...(g.up ? { up: g.up } : {}), ...(g.units ? { units: g.units } : {}) });
 }
