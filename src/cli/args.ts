@@ -10,6 +10,8 @@ import { aaModes, aaModeSpecs, findPreset, FOOTPRINT_SLICE_CHOICES, isFootprintF
 import { clothSideNames, distances as DISTANCES, garmentScenes, sceneNames as SCENES, type AnySceneName, type ClothSideName, type Distance, type SceneName } from '../three/scenes/index.ts';
 import { checkRenderInputs, inputFileProblem, loadRenderInputs, type RawRenderInputs, type RenderInputs } from './renderInputs.ts';
 import { checkClothOptions, DEFAULT_WIF_DENSITY, densityLine, type RawClothOptions, type WifRequest } from './renderCloth.ts';
+import { byteLimitProblem, JSON_MAX_BYTES } from '../model/limits.ts';
+import { problemCount } from '../model/params.ts';
 import { debugViews, type DebugView, type FootprintFilter, type FootprintSlices } from '../three/WovenFabricMaterial.ts';
 
 export { SCENES, DISTANCES, type SceneName, type Distance };
@@ -19,6 +21,11 @@ export const RENDER_SCENES: readonly AnySceneName[] = Object.freeze([...SCENES, 
 
 /** Largest supersampling factor per axis (ssaa^2 renders of the output size). */
 export const MAX_SSAA = 8;
+
+/** --timeout's default, seconds: the render on the page, from the scene's set-up to the PNG (the browser's start is bounded on its own). */
+export const DEFAULT_RENDER_TIMEOUT_S = 300;
+/** --timeout's largest value, seconds (a day). */
+export const MAX_RENDER_TIMEOUT_S = 86_400;
 
 export const MIN_SIZE = 16;
 export const MAX_SIZE = 8192;
@@ -71,6 +78,10 @@ export interface RenderRequest extends RenderInputs {
   wif?: WifRequest;
   /** What the user is told about the cloth (its density and uv scale), one line each; not warnings. */
   notes?: string[];
+  /** --timeout in milliseconds: the render fails with exit code 1 when it takes longer. */
+  timeoutMs: number;
+  /** --verbose: failures print their stack trace and the page's log. */
+  verbose: boolean;
 }
 
 export interface ArgsError {
@@ -105,6 +116,9 @@ export interface RawRenderOptions extends RawRenderInputs, RawClothOptions {
   slices: string;
   footprintFilter: string;
   side?: string;
+  /** Seconds, as typed; absent: DEFAULT_RENDER_TIMEOUT_S. */
+  timeout?: string;
+  verbose?: boolean;
 }
 
 const PREFIX = 'weft render: ';
@@ -133,7 +147,11 @@ export function defineRenderOptions(cmd: Command): Command {
     .option('--side <faces>', `faces of the cloth to draw: ${clothSideNames.join(', ')} (back faces show the cloth's back weave; default: double for jeans and garments, else front)`)
     .option('--wash <seed|file>', "a wash: an integer seed (procedural, over the scene's uv layout) or a PNG / JPEG wash map over the garment's uv range")
     .option('--wash-strength <0..1>', 'scales the wash (default 1)')
-    .option('--garment <file>', 'render this garment (.glb, .gltf or .obj with uvs) instead of --scene, framed on its bounding box');
+    .option('--garment <file>', 'render this garment (.glb, .gltf or .obj with uvs) instead of --scene, framed on its bounding box')
+    .option('--up <y|z>', "the --garment file's up axis (default: y for glTF; for OBJ guessed from its shape and exporter, with a warning when z)")
+    .option('--units <m|cm|mm|in>', "the --garment file's units (default: metres for glTF; for OBJ guessed from its size, with a warning when not metres)")
+    .option('--timeout <seconds>', `give up (exit code 1) when the render takes longer than this, once the browser has started, 1..${MAX_RENDER_TIMEOUT_S} (default ${DEFAULT_RENDER_TIMEOUT_S})`)
+    .option('--verbose', "on failure, print the stack trace and the render page's log");
 }
 
 function parseSize(name: string, value: string): number | ArgsError {
@@ -153,6 +171,8 @@ function readParams(file: string, path: string): ParamsRead {
   const fail = (error: string): ParamsRead => ({ ok: false, error: PREFIX + error });
   const problem = inputFileProblem('params file', file, path);
   if (problem) return fail(problem);
+  const tooBig = byteLimitProblem(`params file "${file}"`, statSync(path).size, JSON_MAX_BYTES);
+  if (tooBig) return fail(tooBig);
   let text: string;
   try {
     text = readFileSync(path, 'utf8');
@@ -163,7 +183,9 @@ function readParams(file: string, path: string): ParamsRead {
   try {
     value = JSON.parse(text);
   } catch (e) {
-    return fail(`params file "${file}" is not valid JSON: ${e instanceof Error ? e.message : String(e)}`);
+    // V8 quotes the text around the error, line breaks and all: written as \n, the message stays one line (as document.ts's parseJson).
+    const why = (e instanceof Error ? e.message : String(e)).replace(/\r\n|\r|\n/g, '\\n');
+    return fail(`params file "${file}" is not valid JSON: ${why}`);
   }
   if (value === null || typeof value !== 'object' || Array.isArray(value)) {
     const kind = value === null ? 'null' : Array.isArray(value) ? 'an array' : `a ${typeof value}`;
@@ -204,6 +226,10 @@ export function validateRenderOptions(raw: RawRenderOptions, opts: ParseRenderAr
     if (typeof s !== 'string') return s;
     side = s;
   }
+  const timeoutS = raw.timeout === undefined ? DEFAULT_RENDER_TIMEOUT_S : Number(raw.timeout);
+  if (!/^[0-9]+(\.[0-9]+)?$/.test(raw.timeout ?? '1') || !(timeoutS >= 1 && timeoutS <= MAX_RENDER_TIMEOUT_S)) {
+    return { error: `${PREFIX}--timeout must be a number of seconds from 1 to ${MAX_RENDER_TIMEOUT_S}, got "${raw.timeout}"` };
+  }
   const ssaa = Number(raw.ssaa);
   if (!/^[0-9]+$/.test(raw.ssaa) || ssaa < 1 || ssaa > MAX_SSAA) {
     return { error: `${PREFIX}--ssaa must be an integer from 1 to ${MAX_SSAA}, got "${raw.ssaa}"` };
@@ -229,7 +255,7 @@ export function validateRenderOptions(raw: RawRenderOptions, opts: ParseRenderAr
     return { error: `${PREFIX}cannot write "${out}": directory "${dirname(out)}" does not exist` };
   }
 
-  const request: RenderRequest = { preset, scene, width, height, out, outPath, distance, ssaa, aa, debug, slices, footprintFilter, ...(side ? { side } : {}), fabric: cloth.cloth.fabric, ...inputs.inputs };
+  const request: RenderRequest = { preset, scene, width, height, out, outPath, distance, ssaa, aa, debug, slices, footprintFilter, ...(side ? { side } : {}), fabric: cloth.cloth.fabric, timeoutMs: timeoutS * 1000, verbose: raw.verbose === true, ...inputs.inputs };
   if (wif) request.wif = wif;
   if (cloth.cloth.warnings.length > 0) request.warnings = [...(request.warnings ?? []), ...cloth.cloth.warnings];
   if (raw.params !== undefined) {
@@ -237,7 +263,10 @@ export function validateRenderOptions(raw: RawRenderOptions, opts: ParseRenderAr
     const params = readParams(raw.params, paramsPath);
     if (!params.ok) return { error: params.error };
     const merged = mergeParams(cloth.cloth.fabric, params.value);
-    if (!merged.ok) return { error: `${PREFIX}params file "${raw.params}" has ${merged.errors.length} problem${merged.errors.length > 1 ? 's' : ''}: ${merged.errors.join('; ')}` };
+    if (!merged.ok) {
+      const n = problemCount(merged.errors);
+      return { error: `${PREFIX}params file "${raw.params}" has ${n} problem${n > 1 ? 's' : ''}: ${merged.errors.join('; ')}` };
+    }
     request.params = params.value;
     request.paramsPath = paramsPath;
     request.fabric = merged.params;

@@ -6,7 +6,7 @@
  */
 import { accessSync, constants, statSync } from 'node:fs';
 import { delimiter, join } from 'node:path';
-import { chromium, type Browser, type LaunchOptions } from 'playwright-core';
+import type { Browser, LaunchOptions } from 'playwright-core';
 
 /**
  * The one fixed set of Chromium flags Weft renders with, headless or not.
@@ -122,16 +122,26 @@ export interface LaunchBrowserOptions {
   extraArgs?: readonly string[];
   /** Launch timeout in ms (default 60 000). */
   timeoutMs?: number;
+  /**
+   * Let Playwright close the browser on SIGINT, SIGTERM and SIGHUP (default true). The CLI
+   * passes false and handles the signals itself, to say what happened and exit with the signal's code.
+   */
+  handleSignals?: boolean;
 }
 
 /** Launch Chromium with BROWSER_FLAGS (or `flags`) through playwright-core. */
 export async function launchBrowser(opts: LaunchBrowserOptions = {}): Promise<Browser> {
+  if (process.env.WEFT_TEST_NO_BROWSER === '1') {
+    throw new Error('this test file starts a browser but runs in the Node project: vitest.config.ts finds browser files by the functions they call (STARTS_A_BROWSER)');
+  }
   const executablePath = opts.executablePath ?? findChromium();
   const launchOptions: LaunchOptions = {
     executablePath,
     headless: opts.headless ?? true,
     args: [...(opts.flags ?? BROWSER_FLAGS), ...(opts.extraArgs ?? [])],
     timeout: opts.timeoutMs ?? 60_000,
+    ...(opts.handleSignals === false ? { handleSIGINT: false, handleSIGTERM: false, handleSIGHUP: false } : {}),
   };
+  const { chromium } = await import('playwright-core'); // loaded when needed: it takes a second or more
   return chromium.launch(launchOptions);
 }

@@ -22,7 +22,7 @@ import { join, relative } from 'node:path';
 import type { Command } from 'commander';
 import { int, type QualityArgsError } from './bench/args.ts';
 import { findChromium } from './chromium.ts';
-import { startHarness, type Harness } from './harness.ts';
+import type { Harness } from './harness.ts';
 import { decodePng, downsampleSrgb, encodeJpeg, type RgbaImage } from './image.ts';
 import type { FabricRenderParams, FabricVariant } from './page/api.ts';
 import type { AsSpheresParams } from './page/figures.ts';
@@ -211,7 +211,7 @@ async function renderFabricJob(harness: Harness, job: FabricJob, needs: JobNeeds
 export async function runFigures(options: FiguresOptions, io: Io, harness?: Harness): Promise<FigureResult[]> {
   const { figures, jobs } = plan(options.only);
   const own = harness === undefined;
-  const h = harness ?? (await startHarness({ executablePath: findChromium() }));
+  const h = harness ?? (await (await import('./harness.ts')).startHarness({ executablePath: findChromium() }));
   const images = new Map<string, RgbaImage>();
   try {
     for (const [id, needs] of jobs) {

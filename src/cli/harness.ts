@@ -14,10 +14,12 @@ import { join } from 'node:path';
 import type { Browser, ConsoleMessage, Page } from 'playwright-core';
 import { createServer, type ViteDevServer } from 'vite';
 import { launchBrowser } from './chromium.ts';
+import { browserProcessId, closeBrowser, closeWithin, guarded, killProcess, watchForFailure, type FailureWatch } from './harnessFailure.ts';
 import type { PageInfo, RenderOptions, RenderResult, RenderSize } from './page/api.ts';
 
-/** The repository root (where package.json is). */
-export const REPO_ROOT = fileURLToPath(new URL('../../', import.meta.url));
+import { REPO_ROOT } from './repoRoot.ts';
+
+export { REPO_ROOT };
 
 /** The render page, relative to the server root. */
 export const PAGE_PATH = '/src/cli/page/index.html';
@@ -70,6 +72,14 @@ export interface HarnessOptions {
   forceOptimizeDeps?: boolean;
   /** Chromium's flags (default BROWSER_FLAGS: SwiftShader; GPU_BROWSER_FLAGS for `weft bench speed --gpu`). */
   browserFlags?: readonly string[];
+  /** Let Playwright handle SIGINT, SIGTERM and SIGHUP (default true; see LaunchBrowserOptions). */
+  handleSignals?: boolean;
+}
+
+/** How long one call on the page may take. */
+export interface PageCallOptions {
+  /** Milliseconds before the call fails with a HarnessFailure of kind "timeout" (default: no limit). */
+  timeoutMs?: number;
 }
 
 export interface HarnessRenderResult extends RenderResult {
@@ -93,12 +103,26 @@ export interface Harness {
   readonly pageLoads: number;
   /** Milliseconds startHarness took. */
   startMs: number;
-  /** `window.weft.render(opts)`. */
-  render(opts: RenderOptions): Promise<HarnessRenderResult>;
+  /**
+   * `window.weft.render(opts)`. A crashed or closed page, an exited browser and a call past
+   * `timeoutMs` reject at once with a HarnessFailure (harnessFailure.ts).
+   */
+  render(opts: RenderOptions, call?: PageCallOptions): Promise<HarnessRenderResult>;
   /** `window.weft.renderDemo(size)`. */
   renderDemo(size: RenderSize): Promise<HarnessRenderResult>;
-  /** Close the browser and the server. Safe to call more than once. */
+  /**
+   * Serves `bytes` to the page at the returned URL (same origin, fetched with `fetch`), so that a
+   * large input (a garment file) reaches the page without passing through page.evaluate.
+   */
+  serveBytes(name: string, bytes: Uint8Array): Promise<string>;
+  /** Watches the page and browser for a crash or an exit (harnessFailure.ts). */
+  readonly watch: FailureWatch;
+  /** The browser's process id, when Chromium told it. */
+  readonly browserPid: number | undefined;
+  /** Close the browser (killing it if it does not quit within seconds) and the server. Safe to call more than once. */
   close(): Promise<void>;
+  /** Kill the browser at once (SIGKILL), for a process that is about to exit. */
+  kill(): void;
 }
 
 function describeConsole(msg: ConsoleMessage): string {
@@ -167,15 +191,18 @@ export async function startHarness(opts: HarnessOptions = {}): Promise<Harness> 
 
   let server: ViteDevServer | undefined;
   let browser: Browser | undefined;
+  let browserPid: number | undefined;
+  let watch: FailureWatch | undefined;
   const closeAll = async (): Promise<void> => {
     const b = browser;
     const s = server;
     browser = undefined;
     server = undefined;
+    watch?.expectClose();
     try {
-      if (b) await b.close();
+      if (b) await closeBrowser(b, browserPid);
     } finally {
-      if (s) await s.close();
+      if (s) await closeWithin(() => s.close());
     }
   };
 
@@ -185,13 +212,17 @@ export async function startHarness(opts: HarnessOptions = {}): Promise<Harness> 
       headless: opts.headless ?? true,
       ...(opts.executablePath ? { executablePath: opts.executablePath } : {}),
       ...(opts.browserFlags ? { flags: opts.browserFlags } : {}),
+      ...(opts.handleSignals === false ? { handleSignals: false } : {}),
     });
+    browserPid = await browserProcessId(browser);
     server = await startServer(configFile, opts.forceOptimizeDeps ?? false);
     const url = serverUrl(server) + PAGE_PATH;
 
     const viewport = opts.viewport ?? { width: 1280, height: 720 };
     const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
     const page = await context.newPage();
+    const pageWatch = watchForFailure(page, browser);
+    watch = pageWatch;
     const errors: string[] = [];
     const warnings: string[] = [];
     let pageLoads = 0;
@@ -254,6 +285,7 @@ export async function startHarness(opts: HarnessOptions = {}): Promise<Harness> 
       warnings.push(`EXT_color_buffer_float is missing on "${info.renderer}": every render will fail (it needs an RGBA32F target to count NaNs)`);
     }
 
+    let servedInputs = 0;
     const startedServer = server;
     const startedBrowser = browser;
     const toResult = (r: RenderResult): HarnessRenderResult => ({ ...r, pngBuffer: Buffer.from(r.png, 'base64') });
@@ -269,10 +301,22 @@ export async function startHarness(opts: HarnessOptions = {}): Promise<Harness> 
         return pageLoads;
       },
       startMs: Date.now() - t0,
-      render: async (o) => toResult(await page.evaluate((ro) => window.weft!.render(ro), o)),
+      render: async (o, call) => toResult(await guarded(page.evaluate((ro) => window.weft!.render(ro), o), pageWatch, 'the render', call?.timeoutMs)),
       renderDemo: async (size) =>
-        toResult(await page.evaluate((s) => window.weft!.renderDemo(s), { width: size.width, height: size.height })),
+        toResult(await guarded(page.evaluate((s) => window.weft!.renderDemo(s), { width: size.width, height: size.height }), pageWatch, 'the render')),
+      serveBytes: async (name, bytes) => {
+        const path = `/__weft-input/${servedInputs++}/${encodeURIComponent(name)}`;
+        const body = Buffer.from(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+        await page.route(serverUrl(startedServer) + path, (route) => route.fulfill({ status: 200, contentType: 'application/octet-stream', body }));
+        return path;
+      },
+      watch: pageWatch,
+      browserPid,
       close: closeAll,
+      kill: () => {
+        pageWatch.expectClose();
+        killProcess(browserPid);
+      },
     };
     return harness;
   } catch (e) {

@@ -20,11 +20,13 @@ import {
 } from './args.ts';
 import { findChromium, MissingChromiumError } from './chromium.ts';
 import { pageInputs } from './renderInputs.ts';
-import { startHarness } from './harness.ts';
+import type { Harness } from './harness.ts';
+import { formatCount, GARMENT_MAX_TRIANGLES } from '../model/limits.ts';
+import { CLOSE_DEADLINE_MS, HarnessFailure, isHarnessFailure } from './harnessFailure.ts';
 import { defineQualityOptions, isQualityArgsError, QUALITY_PREFIX, validateQualityOptions, type RawQualityOptions } from './bench/args.ts';
-import { runQualityBench, type QualityBenchOptions } from './bench/quality.ts';
+import type { QualityBenchOptions } from './bench/quality-schema.ts';
 import { defineSpeedOptions, isSpeedArgsError, SPEED_PREFIX, validateSpeedOptions, type RawSpeedOptions } from './bench/speed-args.ts';
-import { runSpeedBench, type SpeedBenchOptions } from './bench/speed.ts';
+import type { SpeedBenchOptions } from './bench/speed-schema.ts';
 import { defineFiguresOptions, FIGURES_PREFIX, FiguresError, isFiguresArgsError, runFigures, validateFiguresOptions, type RawFiguresOptions } from './figures.ts';
 import { defineWifCommands, WIF_PREFIX } from './wif.ts';
 
@@ -59,30 +61,102 @@ export class CliError extends Error {
   }
 }
 
+/** The exit code of a process stopped by `signal` (128 + its number), as shells report it. */
+const SIGNAL_EXIT_CODES = { SIGINT: 130, SIGTERM: 143, SIGHUP: 129 } as const;
+type StopSignal = keyof typeof SIGNAL_EXIT_CODES;
+
+/**
+ * A test hook, read from WEFT_TEST_FAULT by `weft render` only: make the page or browser fail
+ * mid-render the way a real fault would (a renderer out of memory crashes, a stuck shader hangs
+ * the page, a killed browser exits), so that tests can prove each ends the CLI cleanly.
+ */
+export const testFaults = ['page-crash', 'page-hang', 'browser-exit'] as const;
+export type TestFault = (typeof testFaults)[number];
+
+async function injectFault(harness: Harness, fault: string): Promise<void> {
+  if (fault === 'page-crash') {
+    const cdp = await harness.page.context().newCDPSession(harness.page);
+    setTimeout(() => void cdp.send('Page.crash').catch(() => undefined), 200);
+  } else if (fault === 'page-hang') {
+    void harness.page.evaluate(() => {
+      for (;;);
+    }).catch(() => undefined);
+  } else if (fault === 'browser-exit') {
+    setTimeout(() => harness.browserPid !== undefined && process.kill(harness.browserPid, 'SIGKILL'), 200);
+  } else {
+    throw new CliError(`weft render: WEFT_TEST_FAULT must be one of ${testFaults.join(', ')}, got "${fault}"`, EXIT_USAGE);
+  }
+}
+
+/** What to try after the page or browser failed, for the message. */
+function failureAdvice(failure: HarnessFailure, request: RenderRequest): string {
+  if (failure.kind === 'timeout') {
+    return `raise --timeout (now ${request.timeoutMs / 1000} s), or lower --width/--height or --ssaa`;
+  }
+  const triangles = request.garment?.triangles;
+  const garment = triangles === undefined ? 'a smaller garment' : `a smaller garment (this one has ${formatCount(triangles)} triangles; the limit is ${formatCount(GARMENT_MAX_TRIANGLES)}, and less memory needs fewer)`;
+  const smaller = request.garment ? `a lower --ssaa, a smaller --width/--height, or ${garment}` : 'a lower --ssaa or a smaller --width/--height';
+  if (failure.kind === 'crashed') return `try ${smaller}; --verbose shows the page's log`;
+  return `run it again; if it happens again, try ${smaller}, and --verbose to see the page's log`;
+}
+
 /**
  * Render `request` and write the PNG. `--ssaa N` > 1 goes through the page's anti-aliasing
  * pipeline: N x N stratified jittered renders at the output size, averaged in linear light before
  * the tone mapping, as the quality bench's `ssaa N` modes are.
  *
+ * Ends cleanly whatever happens to the page: a crashed page, an exited browser and a render
+ * past --timeout (counted from the render's start, after the browser's, which has its own
+ * minute-long bounds) fail at once with a CliError (exit code 1) that says what happened and what to
+ * try, and SIGINT, SIGTERM and SIGHUP close the browser before the process exits with the
+ * signal's code; the browser is closed, or killed, on every path.
+ *
  * @throws MissingChromiumError when there is no Chromium (before starting anything).
  */
 export async function runRender(request: RenderRequest, io: CliIo = processIo): Promise<void> {
   const executablePath = findChromium();
-  io.stderr('starting browser…\n');
-  const harness = await startHarness({ executablePath });
+  let harness: Harness | undefined;
+  let stopping = false;
+  const onSignal = (signal: StopSignal): void => {
+    if (stopping) return;
+    stopping = true;
+    io.stderr(`weft render: stopped by ${signal}; closing the browser\n`);
+    const exit = (): never => process.exit(SIGNAL_EXIT_CODES[signal]);
+    setTimeout(() => {
+      harness?.kill();
+      exit();
+    }, CLOSE_DEADLINE_MS).unref();
+    void (harness?.close() ?? Promise.resolve()).finally(exit);
+  };
+  const signals = Object.keys(SIGNAL_EXIT_CODES) as StopSignal[];
+  for (const signal of signals) process.on(signal, onSignal);
+  const what = request.wif ? `${request.wif.file} (${request.preset} yarns)` : request.preset;
+  const n = request.ssaa;
+  const fail = (failure: HarnessFailure): CliError =>
+    new CliError(`weft render: ${failure.kind === 'timeout' ? `the render did not finish within ${request.timeoutMs / 1000} s` : failure.message}, rendering ${what} at ${request.width}x${request.height}${n > 1 ? ` with --ssaa ${n}` : ''}; ${failureAdvice(failure, request)}`, EXIT_FAILED);
   try {
-    const n = request.ssaa;
+    io.stderr('starting browser…\n');
+    // Imported here, not above: Vite and Playwright take seconds to load, which `weft --help` and
+    // every refused argument would otherwise wait for.
+    const { startHarness } = await import('./harness.ts');
+    harness = await startHarness({ executablePath, handleSignals: false, ...(request.verbose ? { onPageLog: (line: string) => io.stderr(`page: ${line}\n`) } : {}) });
+    if (stopping) return;
+    const fault = process.env.WEFT_TEST_FAULT;
+    if (fault) await injectFault(harness, fault);
     for (const warning of request.warnings ?? []) io.stderr(`weft render: warning: ${warning}\n`);
     for (const note of request.notes ?? []) io.stderr(`weft render: ${note}\n`);
-    const what = request.wif ? `${request.wif.file} (${request.preset} yarns)` : request.preset;
     io.stderr(`rendering ${what} on ${request.garment?.file ?? request.scene} (${request.distance}, ${request.aa}) at ${request.width}x${request.height}${n > 1 ? `, ${n}x${n} supersampled` : ''}…\n`);
-    const result = await harness.render({
-      width: request.width,
-      height: request.height,
-      scene: 'fabric',
-      toneMapping: RENDER_TONE_MAPPING,
-      params: { fabric: request.fabric, scene: request.scene, distance: request.distance, aaMode: request.aa, debugView: request.debug, footprintSlices: request.slices, footprintFilter: request.footprintFilter, ...(request.side ? { side: request.side } : {}), ...(n > 1 ? { ssaa: n } : {}), ...pageInputs(request) },
-    });
+    const garmentUrl = request.garment?.data ? await harness.serveBytes(request.garment.file, request.garment.data) : undefined;
+    const result = await harness.render(
+      {
+        width: request.width,
+        height: request.height,
+        scene: 'fabric',
+        toneMapping: RENDER_TONE_MAPPING,
+        params: { fabric: request.fabric, scene: request.scene, distance: request.distance, aaMode: request.aa, debugView: request.debug, footprintSlices: request.slices, footprintFilter: request.footprintFilter, ...(request.side ? { side: request.side } : {}), ...(n > 1 ? { ssaa: n } : {}), ...pageInputs(request, garmentUrl) },
+      },
+      { timeoutMs: request.timeoutMs },
+    );
     await writeFile(request.outPath, result.pngBuffer);
     io.stderr(`wrote ${request.out}\n`);
     if (result.nanCount > 0) {
@@ -94,8 +168,13 @@ export async function runRender(request: RenderRequest, io: CliIo = processIo): 
         EXIT_FAILED,
       );
     }
+  } catch (e) {
+    if (stopping) return; // the signal handler ends the process
+    if (isHarnessFailure(e)) throw fail(e);
+    throw e;
   } finally {
-    await harness.close();
+    for (const signal of signals) process.off(signal, onSignal);
+    if (!stopping) await harness?.close();
   }
 }
 
@@ -111,12 +190,14 @@ function packageVersion(): string {
 /** Run `weft bench quality` (the default `bench` runner of main()). */
 export async function runQualityBenchCommand(options: QualityBenchOptions, io: CliIo = processIo): Promise<void> {
   findChromium(); // a missing Chromium fails here, with install instructions
+  const { runQualityBench } = await import('./bench/quality.ts');
   await runQualityBench(options, io);
 }
 
 /** Run `weft bench speed` (the default speed runner of main()). */
 export async function runSpeedBenchCommand(options: SpeedBenchOptions, io: CliIo = processIo): Promise<void> {
   findChromium(); // a missing Chromium fails here, with install instructions
+  const { runSpeedBench } = await import('./bench/speed.ts');
   await runSpeedBench(options, io);
 }
 
@@ -205,6 +286,15 @@ function commandPrefix(argv: readonly string[]): string {
   return 'weft: ';
 }
 
+/**
+ * An unexpected error as one line: its message's first line, without Playwright's
+ * "page.evaluate: " and the "Error: " of an error thrown in the page.
+ */
+export function oneLine(e: unknown): string {
+  const text = e instanceof Error ? e.message : String(e);
+  return (text.split('\n').find((l) => l.trim() !== '') ?? text).replace(/^[a-zA-Z.]+\.evaluate: /, '').replace(/^(Range|Type)?Error: /, '');
+}
+
 /** Run the `weft` command line on `argv` (without node and script); resolves to the exit code. */
 export async function main(
   argv: readonly string[],
@@ -239,8 +329,11 @@ export async function main(
       io.stderr(`${commandPrefix(argv)}${e.message}\n`);
       return EXIT_USAGE;
     }
-    const message = e instanceof Error ? (e.stack ?? e.message) : String(e);
-    io.stderr(`weft: ${message}\n`);
+    if (argv.includes('--verbose')) {
+      io.stderr(`${commandPrefix(argv)}${e instanceof Error ? (e.stack ?? e.message) : String(e)}\n`);
+    } else {
+      io.stderr(`${commandPrefix(argv)}${oneLine(e)} (--verbose shows the stack trace)\n`);
+    }
     return EXIT_FAILED;
   }
 }

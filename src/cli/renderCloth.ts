@@ -6,9 +6,10 @@
  * --garment file, whose uv scale Weft cannot know, 100 cm (uvs in metres). Checked before the
  * browser starts; messages come without the "weft render: " prefix, which args.ts adds.
  */
-import { readFileSync } from 'node:fs';
+import { readFileSync, statSync } from 'node:fs';
+import { byteLimitProblem, WIF_MAX_BYTES } from '../model/limits.ts';
 import { resolve } from 'node:path';
-import { atDensity, densityOf, describeDensity, parameterSpecs, parseDensity, presetDensities, presetNames, presets, UnitsError, type ClothDensity, type FabricParams, type PresetName } from '../model/index.ts';
+import { atDensity, densityOf, describeDensity, parameterSpecs, parseDensity, presetDensities, presetNames, presets, UnitsError, validateParams, type ClothDensity, type FabricParams, type PresetName } from '../model/index.ts';
 import { draftToFabric, noSpacingNote } from '../model/wif/fabric.ts';
 import { readWif } from '../model/wif/read.ts';
 import { WifError, type WifDraft } from '../model/wif/types.ts';
@@ -65,9 +66,9 @@ export function clothUvScale(scene: AnySceneName, garment: boolean): { cmPerUvUn
 /** `fabric` woven at `density` on `cmPerUvUnit` cm a uv unit, or why threadsPerUnitU/V cannot hold it. */
 function wovenAt(fabric: FabricParams, density: ClothDensity, cmPerUvUnit: number, what: string, uvScale: string): FabricParams | string {
   const woven = atDensity(fabric, density, cmPerUvUnit);
+  // The schema decides (it holds both densities' ranges); the message says it in threads per cm.
+  if (validateParams(woven).ok) return woven;
   const { min, max } = parameterSpecs.threadsPerUnitU;
-  const out = [woven.threadsPerUnitU, woven.threadsPerUnitV].some((v) => !(v >= min && v <= max));
-  if (!out) return woven;
   return (
     `${what} (${describeDensity(density)}) on ${uvScale} is ${woven.threadsPerUnitU.toFixed(0)} x ${woven.threadsPerUnitV.toFixed(0)} threads per uv unit; ` +
     `threadsPerUnitU/V must be ${min} to ${max}, ${(min / cmPerUvUnit).toPrecision(3)} to ${(max / cmPerUvUnit).toPrecision(3)} threads per cm here`
@@ -107,6 +108,8 @@ export function checkClothOptions(raw: RawClothOptions, base: FabricParams, pres
     const path = resolve(cwd, raw.wif);
     const problem = inputFileProblem('WIF file', raw.wif, path);
     if (problem) return fail(problem);
+    const tooBig = byteLimitProblem(`WIF file "${raw.wif}"`, statSync(path).size, WIF_MAX_BYTES);
+    if (tooBig) return fail(tooBig);
     let text: string;
     try {
       text = readFileSync(path, 'utf8');

@@ -7,7 +7,8 @@
  * one line naming the file, the line and what was wrong; main.ts registers the commands and turns
  * that into exit code 2.
  */
-import { readFileSync } from 'node:fs';
+import { readFileSync, statSync } from 'node:fs';
+import { byteLimitProblem, WIF_MAX_BYTES } from '../model/limits.ts';
 import { writeFile } from 'node:fs/promises';
 import type { Command } from 'commander';
 import { CM_PER_INCH, describeDensity, findPreset, presetDensities, presetLabels, presetNames, presets, type PresetName } from '../model/index.ts';
@@ -163,15 +164,18 @@ export function presetWif(name: string, version?: string): string | undefined {
 
 function loadDraft(file: string, ctx: WifCommandContext): WifDraft {
   let text: string;
+  let tooBig: string | undefined;
   try {
-    text = readFileSync(file, 'utf8');
+    tooBig = byteLimitProblem(file, statSync(file).size, WIF_MAX_BYTES);
+    if (!tooBig) text = readFileSync(file, 'utf8');
   } catch (e) {
     const code = (e as NodeJS.ErrnoException).code;
     const why = code === 'ENOENT' ? 'no such file' : code === 'EISDIR' ? 'is a directory' : `cannot read the file${code ? ` (${code})` : ''}`;
     throw ctx.usageError(`${WIF_PREFIX}${file}: ${why}`);
   }
+  if (tooBig) throw ctx.usageError(`${WIF_PREFIX}${tooBig}`);
   try {
-    return readWif(text, file);
+    return readWif(text!, file);
   } catch (e) {
     if (e instanceof WifError) throw ctx.usageError(`${WIF_PREFIX}${e.message}`);
     throw e;

@@ -17,6 +17,7 @@ beforeAll(() => {
   writeFileSync(join(dir, 'good.json'), '{ "threadsPerUnitU": 40 }');
   writeFileSync(join(dir, 'bad.json'), '{ "threadsPerUnitU": 40, }');
   writeFileSync(join(dir, 'wrong.json'), '{ "threadsPerUnitU": 0, "warpDiffuse": "blue", "sheen": 1 }');
+  writeFileSync(join(dir, 'unknowns.json'), '{ "foo": 1, "bar": 2 }');
   writeFileSync(join(dir, 'list.json'), '[1, 2]');
 });
 
@@ -39,6 +40,8 @@ describe('parseRenderArgs', () => {
       debug: 'none',
       slices: 4,
       footprintFilter: 'box',
+      timeoutMs: 300_000,
+      verbose: false,
       fabric: presets.denim,
       notes: [
         "density 5.6 x 4.4 ends x picks per cm (14 x 11 EPI x PPI), from the preset's threadsPerUnitU/V, coarser than its real cloth for legibility (--true-scale weaves that); on drape, 160 cm a uv unit: 900 x 700 threads per uv unit",
@@ -66,6 +69,8 @@ describe('parseRenderArgs', () => {
       debug: 'none',
       slices: 4,
       footprintFilter: 'box',
+      timeoutMs: 300_000,
+      verbose: false,
       fabric: { ...presets.redTwill, threadsPerUnitU: 40 },
       notes: [expect.stringMatching(/^density 0\.3 x 4\.4 .*, from --params \(its threadsPerUnitU\/V\); on sphere, /)],
     });
@@ -131,6 +136,9 @@ describe('parseRenderArgs', () => {
       error: 'weft render: params file "wrong.json" has 3 problems: threadsPerUnitU: 0 is out of range [1, 20000] (threads / UV unit); warpDiffuse: "blue" is not an sRGB colour like "#1a2b3c"; unknown parameter "sheen"; known: ' +
         Object.keys(parameterSpecs).join(', '),
     });
+    // Two unknown keys are two problems (zod reports them as one issue).
+    const known = `known: ${Object.keys(parameterSpecs).join(', ')}`;
+    expect(parse('--params', 'unknowns.json')).toEqual({ error: `weft render: params file "unknowns.json" has 2 problems: unknown parameter "foo"; ${known}; unknown parameter "bar"; ${known}` });
   });
 
   it('rejects an unknown --aa mode or --debug view', () => {
@@ -163,6 +171,22 @@ describe('parseRenderArgs', () => {
     expect(parse('--width', '4096', '--ssaa', '3')).toEqual({
       error: 'weft render: 4096x720 with --ssaa 3 is over the 2730 px a side that supersampling allows at --ssaa 3 (8192 / 3); lower --ssaa or the size',
     });
+  });
+
+  it('takes --timeout in seconds (default 300) and --verbose, and rejects a bad timeout', () => {
+    const byDefault = parse() as RenderRequest;
+    expect([byDefault.timeoutMs, byDefault.verbose]).toEqual([300_000, false]);
+    const given = parse('--timeout', '2.5', '--verbose') as RenderRequest;
+    expect([given.timeoutMs, given.verbose]).toEqual([2500, true]);
+    for (const bad of ['0', '-3', 'soon', '1e3', '86401']) {
+      expect(parse('--timeout', bad)).toEqual({ error: `weft render: --timeout must be a number of seconds from 1 to 86400, got "${bad}"` });
+    }
+  });
+
+  it('refuses a params file over the size limit before reading it', () => {
+    const big = join(mkdtempSync(join(tmpdir(), 'weft-params-')), 'big.json');
+    writeFileSync(big, ' '.repeat(32 * 1024 * 1024 + 1));
+    expect(parse('--params', big)).toEqual({ error: `weft render: params file "${big}" is 33,554,433 bytes, over the limit of 32 MiB` });
   });
 });
 
@@ -232,7 +256,7 @@ describe('--scene jeans, --wash, --wash-strength, --garment', () => {
     expect(await load('--wash', 'text.png')).toEqual({ error: 'weft render: bad wash map: text.png is not a PNG or JPEG image: it starts with 68 65 6c 6c 6f 2c 20 77 "hello, w"' });
     expect(await load('--wash', 'empty.jpg')).toEqual({ error: 'weft render: bad wash map: empty.jpg is empty (0 bytes)' });
     const r = await load('--scene', 'jeans', '--wash', 'square.png');
-    expect(isArgsError(r) && r.error).toMatch(/^weft render: bad wash map: square\.png is 8 x 8 \(aspect 1\.000\), but the garment's uv range u 0\.0000\.\.0\.8572, v 0\.0000\.\.0\.6893 has aspect 1\.244 [^\n]*e\.g\. 8 x 6$/);
+    expect(isArgsError(r) && r.error).toMatch(/^weft render: bad wash map: square\.png is 8 x 8 \(aspect 1\.000\), but the garment's uv range u 0\.0000\.\.0\.8572, v 0\.0000\.\.0\.6893 has aspect 1\.244 [^\n]*e\.g\. 16 x 13$/);
   });
 
   it('loads a --garment with its uvs, and validates the wash map against its uv range', async () => {
@@ -241,7 +265,9 @@ describe('--scene jeans, --wash, --wash-strength, --garment', () => {
     expect(r.garment).toMatchObject({ file: 'quad.obj', path: join(dir, 'quad.obj'), uvBounds: { uMin: 0, uMax: 0.5, vMin: 0, vMax: 1 } });
     const page = pageInputs(r);
     expect(page.garment?.fileName).toBe('quad.obj');
-    expect(Buffer.from(page.garment!.base64, 'base64').toString()).toBe(quadObj);
+    expect(Buffer.from(page.garment!.base64!, 'base64').toString()).toBe(quadObj);
+    // Given where the harness serves the bytes, the page fetches them instead.
+    expect(pageInputs(r, '/__weft-input/0/quad.obj').garment).toEqual({ fileName: 'quad.obj', url: '/__weft-input/0/quad.obj', up: 'y', units: 'm' });
     expect(isArgsError(await load('--garment', 'quad.obj', '--wash', 'square.png'))).toBe(true);
     expect(await load('--garment', 'nouv.obj')).toEqual({ error: 'weft render: bad garment: nouv.obj has no texture coordinates (vt); Weft needs uvs along the warp' });
   });

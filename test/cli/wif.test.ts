@@ -172,6 +172,13 @@ describe('weft wif info', () => {
     expect(none.code).toBe(2);
     expect(none.stderr).toMatch(/^weft wif: missing required argument 'file' \(see weft wif --help\)\n$/);
   });
+
+  it('exits 2 for a file over the 16 MiB limit, before reading it, in info and in render', async () => {
+    const big = file('big.wif');
+    writeFileSync(big, HAND + ' '.repeat(17 * 1024 * 1024));
+    expect(await weft('wif', 'info', big)).toEqual({ code: 2, stdout: '', stderr: `weft wif: ${big} is 17 MiB, over the limit of 16 MiB\n` });
+    expect(await weft('render', '--wif', big)).toEqual({ code: 2, stdout: '', stderr: `weft render: WIF file "${big}" is 17 MiB, over the limit of 16 MiB\n` });
+  });
 });
 
 describe('weft wif drawdown', () => {

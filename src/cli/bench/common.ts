@@ -6,7 +6,8 @@
 import { execFileSync } from 'node:child_process';
 import { cpus } from 'node:os';
 import { findPreset, presetNames, type FabricParams, type PresetName } from '../../model/index.ts';
-import { REPO_ROOT, type Harness } from '../harness.ts';
+import type { Harness } from '../harness.ts';
+import { REPO_ROOT } from '../repoRoot.ts';
 
 /** A stderr sink. */
 export interface BenchIo {
