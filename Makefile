@@ -3,7 +3,7 @@
 SHELL := /bin/bash
 export CHROMIUM_PATH ?= $(shell command -v chromium || command -v chromium-browser || command -v google-chrome || true)
 
-.PHONY: studio test deps chromium bless typecheck
+.PHONY: studio test deps chromium bless typecheck fuzz
 
 # npm writes node_modules/.package-lock.json on every install: a clone whose node_modules is
 # already installed (by npm ci or npm install, after the lock file changed) installs nothing.
@@ -34,3 +34,6 @@ bless: deps chromium
 
 typecheck: deps
 	npx tsc -p tsconfig.json --noEmit
+
+fuzz: deps
+	WEFT_FUZZ_LONG=1 npx vitest run test/fuzz

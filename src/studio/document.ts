@@ -212,11 +212,15 @@ const colourwaySchema = fields('a colourway', {
 });
 
 const colourwaysSchema = fields('the colourways', {
-  list: z.array(colourwaySchema, { error: expected('a list of colourways') }),
+  // The count is checked before the colourways are: a hostile file's 100,000 of them would take seconds to check one by one.
+  list: z
+    .array(z.unknown(), { error: expected('a list of colourways') })
+    .max(MAX_COLOURWAYS, { error: (iss) => `${(iss.input as unknown[]).length} colourways; a document has 1 to ${MAX_COLOURWAYS}` })
+    .pipe(z.array(colourwaySchema)),
   active: wholeNumber(0, MAX_COLOURWAYS - 1, 'the index of the colourway the fabric wears'),
 }).superRefine((cw, ctx) => {
   const list = cw.list as unknown as Colourways['list'];
-  if (list.length < 1 || list.length > MAX_COLOURWAYS) {
+  if (list.length < 1) {
     ctx.addIssue({ code: 'custom', path: ['list'], message: `${list.length} colourways; a document has 1 to ${MAX_COLOURWAYS}` });
   }
   // Names compare ignoring case, as the colourway editor's (colourways.ts).
@@ -467,7 +471,8 @@ export function parseJson(text: string, source: string): unknown {
   try {
     return JSON.parse(text);
   } catch (e) {
-    const message = e instanceof Error ? e.message : String(e);
+    // V8 quotes the text around the error, line breaks and all: written as \n, the message stays one line.
+    const message = (e instanceof Error ? e.message : String(e)).replace(/\r\n|\r|\n/g, '\\n');
     const at = /position (\d+)/.exec(message);
     let where = '';
     if (at) {
