@@ -335,15 +335,47 @@ export const colorParamKeys = (Object.keys(parameterSpecs) as (keyof FabricParam
 
 const HEX = /^#[0-9a-fA-F]{6}$/;
 
+/**
+ * Messages kept per parameter before the rest are folded into one "key: N more problems" (the
+ * draft check's convention, src/model/draft/check.ts), so that a pattern of a million bad cells or
+ * a plan of thousands of bad stripes gives a readable list; problemCount counts the folded ones.
+ */
+export const MESSAGES_PER_PARAMETER = 5;
+
+/** "field: N more problems": the folded rest of a field's messages (problemCount reads N back). */
+function moreProblems(field: string, n: number): string {
+  return `${field}: ${n} more problem${n === 1 ? '' : 's'}`;
+}
+
+/** "pattern.rows[2]", "warpColours[0].count": a field's path as messages name it. */
+function pathText(path: readonly PropertyKey[]): string {
+  return path.map((k, n) => (typeof k === 'number' ? `[${k}]` : n ? `.${String(k)}` : String(k))).join('');
+}
+
+/** What an object holds, said after an unknown key: the parameters, a stripe's or a pattern's fields. */
+const KNOWN_FIELDS = {
+  parameters: `known: ${Object.keys(parameterSpecs).join(', ')}`,
+  stripe: 'a stripe is { count, diffuse, specular? }',
+  pattern: 'a pattern is { rows }',
+} as const;
+
+/** The message for one unknown key `key` of an object at `path` ([] for the parameter set itself). */
+function unknownKeyMessage(path: readonly PropertyKey[], key: string, known: keyof typeof KNOWN_FIELDS): string {
+  return path.length === 0 ? `unknown parameter ${JSON.stringify(key)}; ${KNOWN_FIELDS[known]}` : `${pathText(path)}: unknown field ${JSON.stringify(key)}; ${KNOWN_FIELDS[known]}`;
+}
+
+/**
+ * A number parameter: one message, whatever is wrong with it (a value that is out of range and not
+ * whole is reported as out of range). NaN and the infinities are numbers out of every range.
+ */
 function numberSchema(key: string, spec: NumberSpec) {
   const unit = spec.unit === '1' ? '' : ` (${spec.unit})`;
+  const outOfRange = (v: unknown) => `${key}: ${describeValue(v)} is out of range [${spec.min}, ${spec.max}]${unit}`;
   return z
-    .number({ error: (iss) => (Number.isNaN(iss.input) ? `${key}: NaN is out of range [${spec.min}, ${spec.max}]${unit}` : `${key}: expected a number, got ${describeValue(iss.input)}`) })
-    .refine((v) => Number.isFinite(v) && v >= spec.min && v <= spec.max, {
-      error: (iss) => `${key}: ${describeValue(iss.input)} is out of range [${spec.min}, ${spec.max}]${unit}`,
-    })
-    .refine((v) => !spec.integer || Number.isInteger(v), {
-      error: (iss) => `${key}: ${describeValue(iss.input)} must be a whole number`,
+    .number({ error: (iss) => (typeof iss.input === 'number' ? outOfRange(iss.input) : `${key}: expected a number, got ${describeValue(iss.input)}`) })
+    .superRefine((v, ctx) => {
+      if (!(Number.isFinite(v) && v >= spec.min && v <= spec.max)) ctx.addIssue({ code: 'custom', message: outOfRange(v) });
+      else if (spec.integer && !Number.isInteger(v)) ctx.addIssue({ code: 'custom', message: `${key}: ${describeValue(v)} must be a whole number` });
     });
 }
 
@@ -353,31 +385,63 @@ function colorSchema(key: string) {
     .regex(HEX, { error: (iss) => `${key}: ${describeValue(iss.input)} is not an sRGB colour like "#1a2b3c"` });
 }
 
+/**
+ * The pattern: an object { rows } of 1..MAX_PATTERN_SIZE equally long rows of 0/1 cells. One
+ * message per bad row or cell (at most MESSAGES_PER_PARAMETER, then a count of the rest); an
+ * empty pattern is one problem (its height), not two.
+ */
 const patternSchema = z
-  .object(
+  .strictObject(
     {
-      rows: z.array(z.array(z.unknown()), {
-        error: (iss) => `pattern.rows: expected an array of rows of 0/1 cells, got ${describeValue(iss.input)}`,
+      rows: z.array(z.array(z.unknown(), { error: (iss) => `expected a row of 0/1 cells, got ${describeValue(iss.input)}` }), {
+        error: (iss) => `expected an array of rows of 0/1 cells, got ${describeValue(iss.input)}`,
       }),
     },
-    { error: (iss) => `pattern: expected { rows: [[0,1,...], ...] }, got ${describeValue(iss.input)}` },
+    {
+      error: (iss) =>
+        iss.code === 'unrecognized_keys'
+          ? iss.keys.map((k) => unknownKeyMessage(['pattern'], k, 'pattern')).join('; ')
+          : `pattern: expected { rows: [[0,1,...], ...] }, got ${describeValue(iss.input)}`,
+    },
   )
   .superRefine((p, ctx) => {
     const H = p.rows.length;
     const W = H > 0 ? p.rows[0].length : 0;
     const lim = `[${parameterSpecs.pattern.min}, ${parameterSpecs.pattern.max}]`;
     if (H < 1 || H > MAX_PATTERN_SIZE) ctx.addIssue({ code: 'custom', message: `pattern: height ${H} is out of range ${lim} (rows)` });
-    if (W < 1 || W > MAX_PATTERN_SIZE) ctx.addIssue({ code: 'custom', message: `pattern: width ${W} is out of range ${lim} (cells per row)` });
+    if (H >= 1 && (W < 1 || W > MAX_PATTERN_SIZE)) ctx.addIssue({ code: 'custom', message: `pattern: width ${W} is out of range ${lim} (cells per row)` });
+    // Rows and cells: counted past the first few, which are spelled out.
+    let bad = 0;
+    const add = (message: () => string) => {
+      bad++;
+      if (bad <= MESSAGES_PER_PARAMETER) ctx.addIssue({ code: 'custom', message: message() });
+    };
     p.rows.forEach((row, j) => {
-      if (row.length !== W) ctx.addIssue({ code: 'custom', message: `pattern.rows[${j}]: has ${row.length} cells, row 0 has ${W}; all rows must be equally long` });
+      if (row.length !== W) add(() => `pattern.rows[${j}]: has ${row.length} cells, row 0 has ${W}; all rows must be equally long`);
       row.forEach((c, i) => {
-        if (c !== 0 && c !== 1) ctx.addIssue({ code: 'custom', message: `pattern.rows[${j}][${i}]: ${describeValue(c)} is not 0 (weft up) or 1 (warp up)` });
+        if (c !== 0 && c !== 1) add(() => `pattern.rows[${j}][${i}]: ${describeValue(c)} is not 0 (weft up) or 1 (warp up)`);
       });
     });
+    if (bad > MESSAGES_PER_PARAMETER) ctx.addIssue({ code: 'custom', message: moreProblems('pattern.rows', bad - MESSAGES_PER_PARAMETER) });
   });
 
+/**
+ * The pattern's height and width, checked before its rows and cells are: a hostile file's 100,000
+ * rows would take seconds to check one by one. Same messages as patternSchema's own size check.
+ */
+const patternSize = z.unknown().superRefine((p, ctx) => {
+  const rows = typeof p === 'object' && p !== null ? (p as { rows?: unknown }).rows : undefined;
+  if (!Array.isArray(rows)) return;
+  const lim = `[${parameterSpecs.pattern.min}, ${parameterSpecs.pattern.max}]`;
+  if (rows.length > MAX_PATTERN_SIZE) ctx.addIssue({ code: 'custom', message: `pattern: height ${rows.length} is out of range ${lim} (rows)` });
+  const W = Array.isArray(rows[0]) ? rows[0].length : 0;
+  if (W > MAX_PATTERN_SIZE) ctx.addIssue({ code: 'custom', message: `pattern: width ${W} is out of range ${lim} (cells per row)` });
+});
+
 function sequenceSchema(key: string) {
-  const hex = z.string().regex(HEX, { error: (iss) => `${describeValue(iss.input)} is not an sRGB colour like "#1a2b3c"` });
+  const hex = z
+    .string({ error: (iss) => `expected an sRGB colour like "#1a2b3c", got ${describeValue(iss.input)}` })
+    .regex(HEX, { error: (iss) => `${describeValue(iss.input)} is not an sRGB colour like "#1a2b3c"` });
   const stripe = z.strictObject(
     {
       count: z
@@ -386,15 +450,29 @@ function sequenceSchema(key: string) {
       diffuse: hex,
       specular: hex.optional(),
     },
-    { error: (iss) => (iss.code === 'unrecognized_keys' ? `unknown field ${iss.keys.join(', ')}; a stripe is { count, diffuse, specular? }` : `expected a stripe { count, diffuse, specular? }, got ${describeValue(iss.input)}`) },
+    {
+      error: (iss) =>
+        iss.code === 'unrecognized_keys'
+          ? iss.keys.map((k) => `unknown field ${JSON.stringify(k)}; ${KNOWN_FIELDS.stripe}`).join('; ')
+          : `expected a stripe { count, diffuse, specular? }, got ${describeValue(iss.input)}`,
+    },
   );
-  return z
+  // More stripes than a repeat has threads is refused by its count alone: a hostile file's
+  // 100,000 stripes would take seconds to check one by one.
+  const stripeCount = z.unknown().superRefine((seq, ctx) => {
+    if (Array.isArray(seq) && seq.length > MAX_SEQUENCE_THREADS) {
+      ctx.addIssue({ code: 'custom', message: `${key}: ${seq.length} stripes, each of one thread or more; a repeat has at most ${MAX_SEQUENCE_THREADS} threads` });
+    }
+  });
+  return stripeCount.pipe(z
     .array(stripe, { error: (iss) => `${key}: expected a list of stripes [{ count, diffuse, specular? }], got ${describeValue(iss.input)}` })
     .optional()
     .superRefine((seq, ctx) => {
+      // The repeat's length only once every stripe's count is good (a bad one has its own message).
+      if (!seq?.every((s) => Number.isInteger(s?.count) && s.count >= 1 && s.count <= MAX_SEQUENCE_THREADS)) return;
       const n = sequenceLength(seq);
       if (n > MAX_SEQUENCE_THREADS) ctx.addIssue({ code: 'custom', message: `${key}: ${n} threads in one repeat; at most ${MAX_SEQUENCE_THREADS}` });
-    });
+    })).optional(); // absent is no sequence: a pipe from z.unknown() alone makes the key required
 }
 
 /** A value as an error message quotes it: strings quoted, long values cut to about 40 characters. */
@@ -406,6 +484,10 @@ export function describeValue(v: unknown): string {
     const s = JSON.stringify(v);
     return s.length > 40 ? s.slice(0, 37) + '...' : s;
   } catch {
+    // Nested too deeply for JSON.stringify's stack (a hostile file), or cyclic: String() would
+    // recurse as deep again, so such a value is only named.
+    if (Array.isArray(v)) return 'an array nested too deeply to show';
+    if (typeof v === 'object' && v !== null) return 'an object nested too deeply to show';
     return String(v);
   }
 }
@@ -413,33 +495,87 @@ export function describeValue(v: unknown): string {
 const shape: Record<string, z.ZodType> = {};
 for (const key of Object.keys(parameterSpecs) as (keyof FabricParams)[]) {
   const spec = parameterSpecs[key] as AnySpec;
-  shape[key] = spec.kind === 'number' ? numberSchema(key, spec) : spec.kind === 'color' ? colorSchema(key) : spec.kind === 'sequence' ? sequenceSchema(key) : patternSchema;
+  shape[key] = spec.kind === 'number' ? numberSchema(key, spec) : spec.kind === 'color' ? colorSchema(key) : spec.kind === 'sequence' ? sequenceSchema(key) : patternSize.pipe(patternSchema);
 }
-/** The full parameter set; unknown keys are reported, not silently dropped. */
+/**
+ * The full parameter set; unknown keys are reported, not silently dropped. zod reports all the
+ * unknown keys of an object as one issue: validateParams splits it, one message a key.
+ */
 export const fabricParamsSchema = z.strictObject(shape, {
   error: (iss) =>
     iss.code === 'unrecognized_keys'
-      ? `unknown parameter${iss.keys.length > 1 ? 's' : ''} ${iss.keys.map((k) => JSON.stringify(k)).join(', ')}; known: ${Object.keys(parameterSpecs).join(', ')}`
+      ? iss.keys.map((k) => unknownKeyMessage([], k, 'parameters')).join('; ')
       : `parameters: expected an object, got ${describeValue(iss.input)}`,
 });
 
 export type ValidationResult = { ok: true; params: FabricParams } | { ok: false; errors: string[] };
 
-/** Validate a complete parameter set; returns every problem at once. */
+/** A stripe of a colour sequence: its path is [sequence key, index]. */
+function isStripePath(path: readonly PropertyKey[]): boolean {
+  return path.length === 2 && typeof path[0] === 'string' && Object.hasOwn(sequenceKeySet, path[0]) && typeof path[1] === 'number';
+}
+
+/**
+ * One issue's messages, each naming its field: one a key for unknown keys (zod gives them as one
+ * issue), "key: missing" for an absent parameter, and the schema's own message otherwise, with the
+ * field's path in front unless the message starts with it already.
+ */
+function issueMessages(issue: z.core.$ZodIssue, given: Record<string, unknown>): string[] {
+  const path = issue.path;
+  if (issue.code === 'unrecognized_keys') {
+    const known = path.length === 0 ? 'parameters' : isStripePath(path) ? 'stripe' : 'pattern';
+    return issue.keys.map((k) => unknownKeyMessage(path, k, known));
+  }
+  const key = String(path[0]);
+  if (path.length === 1 && !Object.hasOwn(given, key) && !Object.hasOwn(sequenceKeySet, key)) return [`${key}: missing`];
+  if (path.length === 0) return [issue.message];
+  const own = pathText(path);
+  return [issue.message.startsWith(own) && /^[:.[]/.test(issue.message.slice(own.length)) ? issue.message : `${own}: ${issue.message}`];
+}
+
+/**
+ * Validate a complete parameter set; returns every problem at once, one message per bad field (a
+ * parameter, or a row, cell or stripe field of the pattern and the colour sequences), each
+ * starting with the field's name; past MESSAGES_PER_PARAMETER messages for one parameter the rest
+ * are one "key: N more problems" (problemCount counts them).
+ */
 export function validateParams(input: unknown): ValidationResult {
   const r = fabricParamsSchema.safeParse(input);
   // The schema has no transforms: hand back the caller's own object (zod returns a copy), so that
   // identity survives validation (the material re-uploads the pattern only when it changes).
   if (r.success) return { ok: true, params: input as FabricParams };
   const given = typeof input === 'object' && input !== null ? (input as Record<string, unknown>) : {};
-  const errors = r.error.issues.map((i) =>
-    i.path.length === 1 && !(String(i.path[0]) in given) && !(String(i.path[0]) in sequenceKeySet)
-      ? `${String(i.path[0])}: missing`
-      : i.path.length > 1
-        ? `${i.path.map((k, n) => (typeof k === 'number' ? `[${k}]` : n ? `.${String(k)}` : String(k))).join('')}: ${i.message}`
-        : i.message,
-  );
+  const messages = r.error.issues.flatMap((i) => issueMessages(i, given));
+  // Each parameter's messages past the first few are counted, not spelled out.
+  const errors: string[] = [];
+  const kept = new Map<string, number>();
+  const folded = new Map<string, number>();
+  for (const m of messages) {
+    const key = /^[A-Za-z]+/.exec(m)?.[0];
+    if (key === undefined || !Object.hasOwn(parameterSpecs, key) || /: \d+ more problems?$/.test(m)) {
+      errors.push(m);
+      continue;
+    }
+    const n = kept.get(key) ?? 0;
+    if (n < MESSAGES_PER_PARAMETER) {
+      kept.set(key, n + 1);
+      errors.push(m);
+    } else {
+      folded.set(key, (folded.get(key) ?? 0) + problemCount([m]));
+    }
+  }
+  for (const [key, n] of folded) errors.push(moreProblems(key, n));
   return { ok: false, errors };
+}
+
+/**
+ * How many problems a list of messages holds: one a message, and N for a folded
+ * "field: N more problems" (the count a command line or a dialog reports).
+ */
+export function problemCount(errors: readonly string[]): number {
+  let n = 0;
+  for (const e of errors) n += Number(/: (\d+) more problems?$/.exec(e)?.[1] ?? 1);
+  return n;
 }
 
 /**

@@ -78,6 +78,21 @@ export interface WeaveSample {
 }
 
 /**
+ * How far from the uv origin the shader's weave lookup stays exact to THREAD_COORDINATE_TOLERANCE:
+ * the largest |uv * threadsPerUnit| (threads from the origin) at which its float32 thread
+ * coordinate U = uv * threadsPerUnit, rounded to nearest, is within the tolerance of the exact
+ * product at the same float32 uv. Its rounding error is at most half an ulp of U, 2^-24 |U|, so
+ * 2^14 threads keep it within 2^-10 of a thread; beyond, the error doubles with every doubling of
+ * U, and past 2^24 threads U has no fraction left (every point of a cell shades alike). The
+ * presets weave 600 to 2000 threads a uv unit: |uv| up to 8 to 27. A mesh whose uvs lie further
+ * out loses as much again in its own float32 uvs and their interpolation, and needs its uvs
+ * moved towards the origin by whole repeats (docs/MODEL.md, "Precision far from the uv origin").
+ */
+export const FLOAT32_THREAD_COORDINATE_LIMIT = 2 ** 14;
+/** The thread-coordinate error that FLOAT32_THREAD_COORDINATE_LIMIT keeps to, in threads. */
+export const THREAD_COORDINATE_TOLERANCE = 2 ** -10;
+
+/**
  * Weave lookup at texture coordinate uv. `threadsPerUnit` = [ends per UV unit along u,
  * picks per UV unit along v]. Cell (i, j) holds end i and pick j; within the cell, u runs across
  * the warp yarn and along the weft yarn.

@@ -64,8 +64,9 @@ void boxYarnColours(FabricParams p, float lo, float hi, bool warpUp, out vec3 kd
   vec4 sums = s1 - s0 + len * mean;
   vec3 ksSum = k1 - k0 + len * meanKs;
   if (len > 1e-6 && sums.a > 1e-4 * len) {
-    kd = sums.rgb / sums.a;
-    ks = ksSum / sums.a;
+    // Floored at 0 as the model's: the centred sums' cancellation can leave a 0 a hair below it.
+    kd = max(sums.rgb / sums.a, 0.0);
+    ks = max(ksSum / sums.a, 0.0);
     kd = warpUp ? mix(kd, p.weftDiffuse, p.warpFade) : kd;
   }
 }

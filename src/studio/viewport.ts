@@ -3,14 +3,16 @@
 // not every display frame, and renders the shadow map only when what casts it moved. It keeps the
 // orbit above the floor, reads out the frame time (the median of the last second), draws at half resolution while the user orbits or drags the cloth (restored
 // when they stop), splits the view between the seed paper's method and Weft's when asked, and
-// survives a lost WebGL context: it shows a notice, and when the context comes back it builds the
-// same scene with the same fabric, light and view again. What the scene holds comes from the
+// survives a lost WebGL context (also one lost while a program compiles): it shows a notice, and
+// when the context comes back it builds the same scene with the same fabric, light and view again.
+// A shader that fails to compile falls back to a simpler mode instead of a blank view. What the scene holds comes from the
 // studio (src/studio/studio.ts), which calls `show` with the scene and `setLighting` / `setView`.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { buildScene, clothSide, type AnySceneName, type Distance, type FabricScene } from '../three/scenes/index.ts';
 import { buildGarmentScene } from '../three/garmentScene.ts';
 import { WovenFabricMaterial } from '../three/WovenFabricMaterial.ts';
+import { installShaderFallback } from '../three/shaderFallback.ts';
 import { FrameStats } from './frameStats.ts';
 import { applyLighting, type LightingChoice } from './lighting.ts';
 
@@ -83,6 +85,9 @@ export class Viewport {
     this.renderer.shadowMap.type = THREE.PCFShadowMap; // three 0.187's PCF is soft; PCFSoftShadowMap is gone
     this.renderer.shadowMap.autoUpdate = false; // see invalidate
     this.renderer.toneMapping = THREE.NeutralToneMapping; // as `weft render`: keeps base colours recognisable
+    // A program that fails on this GPU is reported with its log; the material steps down to a
+    // simpler mode at the next frame, drawn at once (src/three/shaderFallback.ts).
+    installShaderFallback(this.renderer, () => this.invalidate(true));
     canvas.addEventListener('webglcontextlost', (e) => {
       e.preventDefault(); // ask for the context back
       this.lost = true;

@@ -15,10 +15,13 @@
 //
 // Every fabric parameter is a uniform (or the weave texture): changing one never recompiles. The
 // anti-aliasing mode, the debug view, the footprint's slices, a wash and the shading jitter are
-// defines (one program each); the baked mode's bakes off the main thread are BakeJobs'.
+// defines (one program each); the baked mode's bakes off the main thread are BakeJobs'. Where the
+// GPU cannot run a mode (a program that fails to compile, src/three/shaderFallback.ts; no float
+// render targets; textures over MAX_TEXTURE_SIZE) the material says so and steps down to a
+// simpler one at its next draw.
 import * as THREE from 'three';
 import {
-  aaModes, assertParams, DEFAULT_FOOTPRINT_FILTER, defaultParams, FOOTPRINT_FILTER_CHOICES, FOOTPRINT_SLICE_CHOICES, isAaMode, isFootprintFilter, isFootprintSlices, mergeParams, sameBakedInputs,
+  aaModes, DEFAULT_FOOTPRINT_FILTER, defaultParams, FOOTPRINT_FILTER_CHOICES, FOOTPRINT_SLICE_CHOICES, isAaMode, isFootprintFilter, isFootprintSlices, mergeParams, sameBakedInputs,
   SHEAR_SLICES, type AaMode, type FabricParams, type FootprintFilter, type FootprintSlices, type UvBounds,
 } from '../model/index.ts';
 import { resolveFabricChunks } from '../shaders/chunks/index.ts';
@@ -39,6 +42,8 @@ import {
   type FabricUniformStruct,
 } from './fabricUniforms.ts';
 import { attachShadingJitter } from './shadingJitter.ts';
+import { shaderProgramFailed } from './shaderFallback.ts';
+import { BoundWash } from './washTexture.ts';
 
 /** The anti-aliasing modes (src/model/modes.ts, aaModeSpecs: what each is, its label and summary). */
 export { aaModes, aaModeSpecs, type AaMode, type AaModeSpec } from '../model/index.ts';
@@ -92,6 +97,25 @@ const SHADER_VERSION = 'weft-fabric-3';
  */
 const THREAD_COLOUR_INPUTS = ['pattern', 'warpColours', 'weftColours', 'warpDiffuse', 'warpSpecular', 'weftDiffuse', 'weftSpecular'] as const;
 
+/**
+ * The simpler mode a material steps down to when its program fails on the GPU (src/three/
+ * shaderFallback.ts): the seed's LOD, which reads the weave table alone, then no filtering.
+ */
+const SHADER_FALLBACK: Record<AaMode, AaMode | null> = { none: null, lod: 'none', prefilter: 'lod', 'lod+prefilter': 'lod', analytic: 'lod', baked: 'lod' };
+
+/** The mode the analytic and baked modes step down to when the weave's summed-area table exceeds MAX_TEXTURE_SIZE: the seed's method, which does not read it. */
+const LARGE_WEAVE_FALLBACK: AaMode = 'lod+prefilter';
+
+/** The error for fabric parameters the schema refused: every bad field, one a line. */
+function invalidFabric(errors: readonly string[]): RangeError {
+  return new RangeError(`WovenFabricMaterial: invalid fabric parameters:\n  ${errors.join('\n  ')}`);
+}
+
+/** A texture's size in texels (its image's). */
+function textureSize(t: THREE.Texture): { width: number; height: number } {
+  return t.image as { width: number; height: number };
+}
+
 export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
   readonly isWovenFabricMaterial = true;
 
@@ -122,6 +146,10 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
   private _baked: BakedInputs | null = null;
   private _bakedHalf = false;
   private readonly bakes: BakeJobs;
+  /** The caller's wash (setWash) as bound: itself, or a copy scaled to the GPU's MAX_TEXTURE_SIZE. */
+  private readonly boundWash: BoundWash;
+  /** The MAX_TEXTURE_SIZE whose overruns were last reported (each is said once per limit and fabric). */
+  private reportedLimit: { maxSize: number; fabric: FabricParams } | null = null;
 
   constructor(parameters: WovenFabricMaterialParameters = {}) {
     const { fabric, aaMode, debugView, footprintSlices, footprintFilter, asyncBake, ...standard } = parameters;
@@ -137,7 +165,11 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
       },
       settled: () => this.dispatchEvent({ type: 'baked' } as never),
     });
-    const params = assertParams({ ...defaultParams(), ...(fabric ?? {}) });
+    // Checked as setFabric's overrides are: a value that is no object of parameters (a string, a
+    // number) is refused, not spread into unknown keys or into nothing.
+    const initial = mergeParams(defaultParams(), fabric ?? {});
+    if (!initial.ok) throw invalidFabric(initial.errors);
+    const params = initial.params;
     this._fabric = params;
     const struct = createFabricUniformStruct();
     writeFabricUniforms(struct, params);
@@ -157,6 +189,7 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
       fabricBaked3: { value: null },
       fabricShadeJitter: attachShadingJitter(this).uniform,
     };
+    this.boundWash = new BoundWash(this.fabricUniforms.fabricWash);
     // Standard-material properties that the fabric shading replaces are pinned so that three's
     // bookkeeping (transmission, metalness maps) stays out of the way.
     this.metalness = 0;
@@ -297,7 +330,7 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
 
   /** The wash map (seed §5.2), or null; see setWash. */
   get wash(): THREE.Texture | null {
-    return this.fabricUniforms.fabricWash.value;
+    return this.boundWash.texture;
   }
 
   /** The garment's uv range that the wash spans (see setWash). */
@@ -319,7 +352,7 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
     if (![bounds.uMin, bounds.uMax, bounds.vMin, bounds.vMax].every(Number.isFinite) || !(du > 0) || !(dv > 0)) {
       throw new RangeError(`WovenFabricMaterial.setWash: the wash's uv bounds must be finite with uMax > uMin and vMax > vMin, got u ${bounds.uMin}..${bounds.uMax}, v ${bounds.vMin}..${bounds.vMax}`);
     }
-    this.fabricUniforms.fabricWash.value = texture;
+    this.boundWash.set(texture);
     this.fabricUniforms.fabricWashTransform.value.set(1 / du, 1 / dv, -bounds.uMin / du, -bounds.vMin / dv);
     this._washBounds = { ...bounds };
     setDefine(this, 'FABRIC_WASH', texture !== null ? '' : undefined);
@@ -337,7 +370,7 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
    */
   setFabric(overrides: Partial<FabricParams>): this {
     const r = mergeParams(this._fabric, overrides);
-    if (!r.ok) throw new RangeError(`WovenFabricMaterial: invalid fabric parameters:\n  ${r.errors.join('\n  ')}`);
+    if (!r.ok) throw invalidFabric(r.errors);
     const prev = this._fabric;
     this._fabric = r.params;
     writeFabricUniforms(this.fabricUniforms.fabric.value, r.params);
@@ -347,7 +380,6 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
       this.fabricUniforms.fabricWeaveSat.value.dispose();
       this.fabricUniforms.fabricWeaveSat.value = createWeaveSatTexture(r.params);
       this.fabricUniforms.fabricCrimpEnds.value.dispose();
-    this.fabricUniforms.fabricThreadColours.value.dispose();
       this.fabricUniforms.fabricCrimpEnds.value = createCrimpEndsTexture(r.params);
     }
     if (THREAD_COLOUR_INPUTS.some((k) => r.params[k] !== prev[k])) {
@@ -387,6 +419,8 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
    * frame from screen-space derivatives). Runs once per geometry.
    */
   override onBeforeRender(renderer: THREE.WebGLRenderer, _s: THREE.Scene, _c: THREE.Camera, geometry: THREE.BufferGeometry): void {
+    this.fallBackFromFailedShader(renderer);
+    this.checkTextureLimits(renderer);
     if (this._aaMode === 'baked') this.checkBakedSupport(renderer);
     if (geometry.attributes.tangent) return;
     const a = geometry.attributes;
@@ -411,6 +445,52 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
     if (half !== this._bakedHalf) {
       this._bakedHalf = half;
       this.syncBaked();
+    }
+  }
+
+  /**
+   * When this material's program failed to compile or link on `renderer` (installShaderFallback
+   * reported it), step down to a simpler mode (SHADER_FALLBACK; from 'none', drop the debug view);
+   * true when it did. The draw that found the failure was lost; this runs before the next.
+   */
+  fallBackFromFailedShader(renderer: THREE.WebGLRenderer): boolean {
+    if (!shaderProgramFailed(renderer, this.customProgramCacheKey())) return false;
+    const simpler = SHADER_FALLBACK[this._aaMode];
+    if (simpler !== null) {
+      this.aaMode = simpler;
+      return true;
+    }
+    if (this._debugView !== 'none') {
+      this.debugView = 'none';
+      return true;
+    }
+    return false;
+  }
+
+  /**
+   * The textures against the GPU's MAX_TEXTURE_SIZE (WebGL 2 promises 2048; patterns are at most
+   * 1024 x 1024, wash maps 8192 across): a wash over it is drawn from a copy scaled to fit
+   * (BoundWash); a summed-area table over it (2H + 1 rows: a pattern more than 1023 picks
+   * high on a 2048 GPU) sends the analytic and baked modes, which read it, to the seed's method;
+   * the weave's other tables, which fit on any WebGL 2 GPU, are refused with a message if not.
+   */
+  private checkTextureLimits(renderer: THREE.WebGLRenderer): void {
+    const maxSize = renderer.capabilities.maxTextureSize;
+    const fits = (t: THREE.Texture) => textureSize(t).width <= maxSize && textureSize(t).height <= maxSize;
+    this.boundWash.fit(maxSize);
+    const u = this.fabricUniforms;
+    if ((this._aaMode === 'analytic' || this._aaMode === 'baked') && !fits(u.fabricWeaveSat.value)) {
+      const sat = textureSize(u.fabricWeaveSat.value);
+      console.warn(`WovenFabricMaterial: the ${this._aaMode} mode reads the weave's summed-area table, ${sat.width} x ${sat.height} texels, over this GPU's MAX_TEXTURE_SIZE ${maxSize}; using the seed's '${LARGE_WEAVE_FALLBACK}' mode instead.`);
+      this.aaMode = LARGE_WEAVE_FALLBACK;
+    }
+    const reported = this.reportedLimit;
+    if (reported && reported.maxSize === maxSize && reported.fabric === this._fabric) return;
+    this.reportedLimit = { maxSize, fabric: this._fabric };
+    const tooLarge = [u.fabricWeave.value, u.fabricCrimpEnds.value, u.fabricThreadColours.value].filter((t) => !fits(t));
+    if (tooLarge.length > 0) {
+      const sizes = tooLarge.map((t) => `${textureSize(t).width} x ${textureSize(t).height}`).join(', ');
+      console.error(`WovenFabricMaterial: this fabric needs textures of ${sizes} texels, over this GPU's MAX_TEXTURE_SIZE ${maxSize} (below WebGL 2's 2048); the cloth cannot be drawn right here: use a smaller weave repeat or fewer colour threads.`);
     }
   }
 
@@ -442,6 +522,8 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
     this.fabricUniforms.fabricWeaveSat.value.dispose();
     this.fabricUniforms.fabricNoiseSums.value.dispose();
     this.fabricUniforms.fabricCrimpEnds.value.dispose();
+    this.fabricUniforms.fabricThreadColours.value.dispose();
+    this.boundWash.dispose();
     for (const slot of this.bakedSlots()) {
       slot.value?.dispose();
       slot.value = null;

@@ -18,17 +18,11 @@ import { assertParams, BAKED_CHANNELS, bakeLevel0 } from '../../src/model/index.
 import { encodeWashPng } from '../../src/cli/washFile.ts';
 import { jeansRegions } from '../../src/three/scenes/index.ts';
 import { gltfQuad } from '../helpers/gltf.ts';
-import { studioPage, type StudioHandle } from './studioPage.ts';
+import { shotDifference as difference, studioPage, type StudioHandle } from './studioPage.ts';
 
 /** Where the test leaves its screenshots to look at (ignored by git). */
 const SHOTS = join(REPO_ROOT, 'test-output', 'studio');
 
-/** The mean absolute difference of two same-size shots, 0..255. */
-function difference(a: RgbaImage, b: RgbaImage): number {
-  let sum = 0;
-  for (let i = 0; i < a.data.length; i++) sum += Math.abs(a.data[i]! - b.data[i]!);
-  return sum / a.data.length;
-}
 
 // One Vite server and one Chromium for every page of the file.
 let harness: Harness;

@@ -46,6 +46,13 @@ async function ready(page: Page): Promise<void> {
   await page.waitForTimeout(800);
 }
 
+/** The mean absolute difference of two same-size shots, 0..255. */
+export function shotDifference(a: RgbaImage, b: RgbaImage): number {
+  let sum = 0;
+  for (let i = 0; i < a.data.length; i++) sum += Math.abs(a.data[i]! - b.data[i]!);
+  return sum / a.data.length;
+}
+
 export async function studioPage(harness: Harness, size: { width: number; height: number }): Promise<{ page: Page; studio: StudioHandle }> {
   const page = await harness.browser.newPage({ viewport: size, acceptDownloads: true });
   page.setDefaultTimeout(120000);
@@ -55,7 +62,9 @@ export async function studioPage(harness: Harness, size: { width: number; height
   await page.goto(new URL('/index.html', harness.url).href);
   await ready(page);
   // The frame-time readout changes from one moment to the next: kept out of the canvas shots.
-  const hideReadout = () => page.addStyleTag({ content: '#frame-time { visibility: hidden; }' });
+  // Through the element's style (CSSOM), which the page's Content Security Policy allows, where
+  // an added <style> element would need the policy to trust it.
+  const hideReadout = () => page.evaluate(() => document.getElementById('frame-time')?.style.setProperty('visibility', 'hidden'));
   await hideReadout();
   // The studio draws on demand: wait until what changed has been drawn, and one frame more.
   const drawn = () =>

@@ -4,15 +4,20 @@
  * (scenes.ts) and, if you like, a shortcut next to `renderDemo` below.
  */
 import * as THREE from 'three';
-import type { PageInfo, RenderOptions, RenderResult, RenderSize, ToneMappingName, WeftPageApi } from './api.ts';
+import type { PageInfo, RenderOptions, RenderResult, RenderSize, SceneSetup, ToneMappingName, WeftPageApi } from './api.ts';
 import { countPrograms, disposeScene, renderToPng } from './render.ts';
 import { sceneRegistry } from './scenes.ts';
 import { materialStress } from './stress.ts';
 import { jeansPreview } from './jeansPreview.ts';
 import { asSpheres } from './figures.ts';
 import { installSpeedApi } from './speed.ts';
+import { installEdgesApi } from './edges.ts';
 import { runProbe } from '../../three/testing.ts';
 import { assertParams } from '../../model/index.ts';
+import { installShaderFallback, shaderFailureCount } from '../../three/shaderFallback.ts';
+import { ContextLossWatch, ContextLostError } from './contextLoss.ts';
+import { installFaultsApi } from './faults.ts';
+import { installSoakApi } from './soak.ts';
 
 sceneRegistry['jeans-preview'] = jeansPreview;
 sceneRegistry['as-spheres'] = asSpheres;
@@ -30,6 +35,9 @@ const TONE_MAPPING: Record<ToneMappingName, THREE.ToneMapping> = {
 /** Tone mapping and exposure when a render does not name them (kept per render, so renders do not depend on order). */
 export const DEFAULT_TONE_MAPPING: ToneMappingName = 'none';
 export const DEFAULT_EXPOSURE = 1;
+
+/** Renders again after a shader failure, at most (each failure steps a material down one mode: analytic, lod, none). */
+const SHADER_RETRIES = 3;
 
 function pageInfo(renderer: THREE.WebGLRenderer): PageInfo {
   const gl = renderer.getContext();
@@ -52,6 +60,8 @@ function start(): void {
   renderer.outputColorSpace = THREE.SRGBColorSpace;
   renderer.shadowMap.enabled = true;
   renderer.shadowMap.type = THREE.PCFShadowMap; // three 0.187 soft-filters PCF; PCFSoftShadowMap is gone (and warns)
+  installShaderFallback(renderer);
+  const contextWatch = new ContextLossWatch(canvas, renderer.getContext() as WebGL2RenderingContext);
 
   // Renders run one at a time: they share the renderer and the canvas.
   let queue: Promise<unknown> = Promise.resolve();
@@ -69,13 +79,39 @@ function start(): void {
     renderer.toneMapping = TONE_MAPPING[toneMapping];
     renderer.toneMappingExposure = opts.exposure ?? DEFAULT_EXPOSURE;
 
-    const setup = await factory({ width, height, params: opts.params, renderer });
-    try {
-      const result = setup.render ? await setup.render() : await renderToPng(renderer, setup.scene, setup.camera, width, height);
-      return { ...result, ms: Math.round(performance.now() - t0) };
-    } finally {
-      if (setup.dispose) setup.dispose();
-      else disposeScene(setup.scene);
+    // A render that lost the context waits for it and draws again on the restored one (once); a
+    // render in which a shader program failed draws again with its materials stepped down to a
+    // simpler mode (src/three/shaderFallback.ts), up to SHADER_RETRIES times.
+    let restores = 0;
+    for (let attempt = 0; ; attempt++) {
+      const losses = contextWatch.losses;
+      const failures = shaderFailureCount(renderer);
+      const lostDuring = () => contextWatch.losses !== losses || contextWatch.lost;
+      let setup: SceneSetup | undefined;
+      let result: Omit<RenderResult, 'ms'> | undefined;
+      let failure: unknown;
+      try {
+        setup = await factory({ width, height, params: opts.params, renderer });
+        result = setup.render ? await setup.render() : await renderToPng(renderer, setup.scene, setup.camera, width, height);
+      } catch (e) {
+        failure = e;
+      }
+      const lost = lostDuring();
+      // A scene whose context came back while it rendered is dropped, not disposed: its GL objects
+      // went with the lost context (a dispose would delete them in the restored one).
+      if (setup && (!lost || contextWatch.lost)) {
+        if (setup.dispose) setup.dispose();
+        else disposeScene(setup.scene);
+      }
+      if (lost) {
+        if (restores++ > 0) throw new ContextLostError('it was lost again in the render after the restore');
+        await contextWatch.restored();
+        continue;
+      }
+      // (A draw with a failed program raises a GL error, which may have failed the render too.)
+      if (shaderFailureCount(renderer) > failures && attempt < SHADER_RETRIES) continue;
+      if (failure !== undefined) throw failure;
+      return { ...result!, ms: Math.round(performance.now() - t0) };
     }
   }
 
@@ -95,6 +131,9 @@ function start(): void {
 
   window.weft = api;
   installSpeedApi(renderer);
+  installEdgesApi(renderer);
+  installFaultsApi(renderer);
+  installSoakApi(renderer);
   window.weftReady = true;
 }
 

@@ -60,6 +60,11 @@ export async function renderToPng(
     );
   }
 
+  // Errors of earlier calls are not this render's (three deleting a lost context's objects in the
+  // restored one on a dispose raises INVALID_OPERATION, which WebGL keeps until read).
+  const gl0 = renderer.getContext();
+  while (gl0.getError() !== gl0.NO_ERROR && !gl0.isContextLost());
+
   renderer.setPixelRatio(1);
   renderer.setSize(width, height, true);
   if ((camera as THREE.PerspectiveCamera).isPerspectiveCamera) {

@@ -144,7 +144,9 @@ export function boxYarnColours(f: PreparedFabric, lo: number, hi: number, warp: 
   if (!(shareSum > 1e-4 * len)) return mid;
   const avg = (data: Float32Array, mean: Vec3): Vec3 => {
     const out: Vec3 = [0, 0, 0];
-    for (let c = 0; c < 3; c++) out[c] = (centredIntegral(data, 3, c, P, hi) - centredIntegral(data, 3, c, P, lo) + len * mean[c]) / shareSum;
+    // A mean of colours is never negative; the centred sums' cancellation can leave a colour that
+    // is 0 a hair below it (far from the origin), which the floor takes back to 0.
+    for (let c = 0; c < 3; c++) out[c] = Math.max((centredIntegral(data, 3, c, P, hi) - centredIntegral(data, 3, c, P, lo) + len * mean[c]) / shareSum, 0);
     return out;
   };
   const kd = avg(p.kd, p.meanKd);

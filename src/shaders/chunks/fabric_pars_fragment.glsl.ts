@@ -59,6 +59,25 @@ vec3 fabricToCloth(vec3 d) {
   return vec3(dot(d, fabricTu), dot(d, fabricTv), dot(d, fabricNg));
 }
 
+// Whether T has a part in the surface of normal N long enough to normalise: finite, not zero,
+// and more than FABRIC_TANGENT_MIN_SINE of T's length (a tangent within a few hundredths of a
+// degree of the normal, which rounding would turn any way). NaN fails every comparison.
+#define FABRIC_TANGENT_MIN_SINE 1e-3
+bool fabricTangentUsable(vec3 T, vec3 N) {
+  float t2 = dot(T, T);
+  vec3 inSurface = T - dot(T, N) * N;
+  return t2 > 0.0 && t2 < 1e30 && dot(inSurface, inSurface) > FABRIC_TANGENT_MIN_SINE * FABRIC_TANGENT_MIN_SINE * t2;
+}
+
+// A unit tangent of the surface of unit normal N, any one, continuous in N but at N.z = -1
+// (Duff et al. 2017, "Building an orthonormal basis, revisited"): the frame of a surface that
+// gives no tangent at all (a uv triangle of zero area without a vertex tangent).
+vec3 fabricSurfaceTangent(vec3 N) {
+  float s = N.z >= 0.0 ? 1.0 : -1.0;
+  float a = -1.0 / (s + N.z);
+  return vec3(1.0 + s * N.x * N.x * a, s * N.x * N.y * a, -s * N.x);
+}
+
 // Tangent frame from screen-space derivatives (Schueler 2013), for geometry without tangents.
 void fabricDerivativeFrame(vec3 eyePos, vec3 N, vec2 uv, out vec3 Tu, out vec3 Tv) {
   vec3 q0 = dFdx(eyePos);

@@ -189,6 +189,7 @@ function addLights(scene: THREE.Scene, name: AnySceneName, owned: Array<{ dispos
 }
 
 const roomEnvironments = new WeakMap<THREE.WebGLRenderer, THREE.WebGLRenderTarget>();
+const warnedNoEnvironment = new WeakSet<THREE.WebGLRenderer>();
 
 /**
  * three's RoomEnvironment prefiltered for image-based light (PMREM), made once per renderer and
@@ -196,8 +197,19 @@ const roomEnvironments = new WeakMap<THREE.WebGLRenderer, THREE.WebGLRenderTarge
  * cube map and its blur chain, which on a CPU rasteriser costs many times a small frame. It lives
  * as long as the renderer (a scene's dispose leaves it); a restored WebGL context, which has lost
  * the target's pixels, makes a new one.
+ *
+ * Null, with one warning, on a GPU that cannot render to half-float targets (neither
+ * EXT_color_buffer_float nor EXT_color_buffer_half_float), which PMREM needs: the scene is then
+ * lit by its lights alone, instead of by a black environment drawn with WebGL errors.
  */
-export function roomEnvironment(renderer: THREE.WebGLRenderer): THREE.Texture {
+export function roomEnvironment(renderer: THREE.WebGLRenderer): THREE.Texture | null {
+  if (!renderer.extensions.has('EXT_color_buffer_float') && !renderer.extensions.has('EXT_color_buffer_half_float')) {
+    if (!warnedNoEnvironment.has(renderer)) {
+      warnedNoEnvironment.add(renderer);
+      console.warn('Weft: this GPU cannot render to half-float targets (no EXT_color_buffer_float or EXT_color_buffer_half_float): the scene is lit without its image-based environment');
+    }
+    return null;
+  }
   let target = roomEnvironments.get(renderer);
   if (!target) {
     const pmrem = new THREE.PMREMGenerator(renderer);
