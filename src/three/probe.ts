@@ -53,9 +53,60 @@ export function runProbe(renderer: THREE.WebGLRenderer, params: FabricParams, ca
   const threadColours = updateThreadColourTexture(null, params);
   // The baked mode's textures only for a body that reads them (a bake is tens of milliseconds).
   const baked = /fabricBaked/.test(body) ? createBakedTextures(params) : [];
+  const material = probeMaterial(renderer, body);
+  Object.assign(material.uniforms, { fabric: { value: fabric }, fabricWeave: { value: weave }, fabricWeaveSat: { value: sat }, fabricNoiseSums: { value: noiseSums }, fabricCrimpEnds: { value: crimpEnds }, fabricThreadColours: { value: threadColours }, fabricBaked0: { value: baked[0] ?? null }, fabricBaked1: { value: baked[1] ?? null }, fabricBaked2: { value: baked[2] ?? null }, fabricBaked3: { value: baked[3] ?? null }, probeInput: { value: inputTex }, probeRows: { value: rows } });
+  // One triangle covering the target.
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array([-1, -1, 0, 3, -1, 0, -1, 3, 0]), 3));
+  const mesh = new THREE.Mesh(geometry, material);
+  mesh.frustumCulled = false;
+  const scene = new THREE.Scene();
+  scene.add(mesh);
+  const camera = new THREE.Camera();
+  const target = new THREE.WebGLRenderTarget(width, rows, { type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: false });
+  const prevTarget = renderer.getRenderTarget();
+  try {
+    renderer.setRenderTarget(target);
+    renderer.render(scene, camera);
+    const out = new Float32Array(width * rows * 4);
+    renderer.readRenderTargetPixels(target, 0, 0, width, rows, out);
+    const result = new Float32Array(n * 3);
+    for (let k = 0; k < n; k++) result.set(out.subarray(k * 4, k * 4 + 3), k * 3);
+    return result;
+  } finally {
+    renderer.setRenderTarget(prevTarget);
+    target.dispose();
+    geometry.dispose();
+    inputTex.dispose();
+    weave.dispose();
+    sat.dispose();
+    noiseSums.dispose();
+    for (const t of baked) t.dispose();
+    crimpEnds.dispose();
+    threadColours.dispose();
+  }
+}
+
+/** How many probe programs a renderer keeps compiled (the parity tests use a few dozen bodies). */
+const PROBE_MATERIALS_KEPT = 48;
+const probeMaterials = new WeakMap<THREE.WebGLRenderer, Map<string, THREE.RawShaderMaterial>>();
+
+/**
+ * The probe's material for `body`, kept per renderer so that probing the same GLSL again (every
+ * preset and mode of a parity test) reuses its compiled program: only the uniforms change.
+ */
+function probeMaterial(renderer: THREE.WebGLRenderer, body: string): THREE.RawShaderMaterial {
+  let kept = probeMaterials.get(renderer);
+  if (!kept) probeMaterials.set(renderer, (kept = new Map()));
+  const found = kept.get(body);
+  if (found) {
+    kept.delete(body); // most recently used last
+    kept.set(body, found);
+    return found;
+  }
   const material = new THREE.RawShaderMaterial({
     glslVersion: THREE.GLSL3,
-    uniforms: { fabric: { value: fabric }, fabricWeave: { value: weave }, fabricWeaveSat: { value: sat }, fabricNoiseSums: { value: noiseSums }, fabricCrimpEnds: { value: crimpEnds }, fabricThreadColours: { value: threadColours }, fabricBaked0: { value: baked[0] ?? null }, fabricBaked1: { value: baked[1] ?? null }, fabricBaked2: { value: baked[2] ?? null }, fabricBaked3: { value: baked[3] ?? null }, probeInput: { value: inputTex }, probeRows: { value: rows } },
+    uniforms: {},
     vertexShader: /* glsl */ `
       in vec3 position;
       void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }`,
@@ -83,35 +134,11 @@ export function runProbe(renderer: THREE.WebGLRenderer, params: FabricParams, ca
     depthTest: false,
     depthWrite: false,
   });
-  // One triangle covering the target.
-  const geometry = new THREE.BufferGeometry();
-  geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array([-1, -1, 0, 3, -1, 0, -1, 3, 0]), 3));
-  const mesh = new THREE.Mesh(geometry, material);
-  mesh.frustumCulled = false;
-  const scene = new THREE.Scene();
-  scene.add(mesh);
-  const camera = new THREE.Camera();
-  const target = new THREE.WebGLRenderTarget(width, rows, { type: THREE.FloatType, format: THREE.RGBAFormat, depthBuffer: false });
-  const prevTarget = renderer.getRenderTarget();
-  try {
-    renderer.setRenderTarget(target);
-    renderer.render(scene, camera);
-    const out = new Float32Array(width * rows * 4);
-    renderer.readRenderTargetPixels(target, 0, 0, width, rows, out);
-    const result = new Float32Array(n * 3);
-    for (let k = 0; k < n; k++) result.set(out.subarray(k * 4, k * 4 + 3), k * 3);
-    return result;
-  } finally {
-    renderer.setRenderTarget(prevTarget);
-    target.dispose();
-    geometry.dispose();
-    material.dispose();
-    inputTex.dispose();
-    weave.dispose();
-    sat.dispose();
-    noiseSums.dispose();
-    for (const t of baked) t.dispose();
-    crimpEnds.dispose();
-    threadColours.dispose();
+  kept.set(body, material);
+  if (kept.size > PROBE_MATERIALS_KEPT) {
+    const [oldest, old] = kept.entries().next().value as [string, THREE.RawShaderMaterial];
+    kept.delete(oldest);
+    old.dispose();
   }
+  return material;
 }
