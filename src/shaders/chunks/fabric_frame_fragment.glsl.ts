@@ -29,16 +29,17 @@ fabricUv = vUv;
   // direction in the surface (fabricSurfaceTangent), whichever comes first with a usable part in
   // the surface. A zero tangent, one along the normal, a NaN one, and a uv triangle of zero area
   // (no uv derivatives) each fall through, so the frame is never NaN.
-  vec3 Tu = vec3(0.0);
-  vec3 Tv = vec3(0.0);
-  if (dot(vFabricTangent.xyz, vFabricTangent.xyz) > 0.25) {
+  vec3 Tu;
+  vec3 Tv;
+  if (dot(vFabricTangent.xyz, vFabricTangent.xyz) > 0.25 && fabricTangentUsable(vFabricTangent.xyz, fabricNg)) {
     Tu = vFabricTangent.xyz;
     Tv = cross(fabricNg, Tu) * vFabricTangent.w * (fabricBack ? -1.0 : 1.0);
-  }
-  if (!fabricTangentUsable(Tu, fabricNg)) fabricDerivativeFrame(-vViewPosition, fabricNg, vUv, Tu, Tv);
-  if (!fabricTangentUsable(Tu, fabricNg)) {
-    Tu = fabricSurfaceTangent(fabricNg);
-    Tv = cross(fabricNg, Tu);
+  } else {
+    fabricDerivativeFrame(-vViewPosition, fabricNg, vUv, Tu, Tv);
+    if (!fabricTangentUsable(Tu, fabricNg)) {
+      Tu = fabricSurfaceTangent(fabricNg);
+      Tv = cross(fabricNg, Tu);
+    }
   }
   fabricTu = normalize(Tu - dot(Tu, fabricNg) * fabricNg);
   // Re-orthogonalise v too, keeping its side (uv handedness).
