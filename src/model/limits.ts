@@ -5,8 +5,8 @@
  * parsed), by the CLI, the studio and the render page alike, and each message names the limit.
  * docs/RELIABILITY.md lists them with the reason for each value.
  *
- * The garment limits sit below what a page of headless Chromium on SwiftShader survives: a
- * 2-million-triangle grid crashed the render page, half a million rendered.
+ * The garment limits sit below what a page of headless Chromium on SwiftShader survives, with
+ * room for a real garment many times over (docs/RELIABILITY.md gives the sizes behind them).
  */
 
 /** A garment file (OBJ, glTF or GLB, with its buffers): bytes. */

@@ -454,7 +454,7 @@ export class WovenFabricMaterial extends THREE.MeshStandardMaterial {
    * true when it did. The draw that found the failure was lost; this runs before the next.
    */
   fallBackFromFailedShader(renderer: THREE.WebGLRenderer): boolean {
-    if (!shaderProgramFailed(renderer, this.customProgramCacheKey())) return false;
+    if (!shaderProgramFailed(renderer, this)) return false;
     const simpler = SHADER_FALLBACK[this._aaMode];
     if (simpler !== null) {
       this.aaMode = simpler;

@@ -87,10 +87,14 @@ export function installShaderFallback(renderer: THREE.WebGLRenderer, onFailure?:
   };
 }
 
-/** Whether a program built with this customProgramCacheKey() failed on `renderer` (installShaderFallback). */
-export function shaderProgramFailed(renderer: THREE.WebGLRenderer, materialKey: string): boolean {
+/**
+ * Whether a program of `material` (by its customProgramCacheKey()) failed on `renderer`
+ * (installShaderFallback). Asked at every draw: the key is built only once some program has failed.
+ */
+export function shaderProgramFailed(renderer: THREE.WebGLRenderer, material: { customProgramCacheKey(): string }): boolean {
   const state = states.get(renderer);
   if (!state || state.failedKeys.length === 0) return false;
+  const materialKey = material.customProgramCacheKey();
   return state.failedKeys.some((parts) => parts.has(materialKey));
 }
 

@@ -80,7 +80,7 @@ describe('wash map files', () => {
     expect(() => decodeWashImage(pngOf(205, 200, (x) => x), 'off.png', { uvBounds: square, aspectTolerance: 0.05 })).not.toThrow();
     expect(() => decodeWashImage(png, 'square.png', { uvBounds: { uMin: 0, uMax: 0, vMin: 0, vMax: 1 } })).toThrow(/wash map square\.png: uv bounds must be finite/);
     // The size suggested has the aspect asked for, even where the refused map has too few pixels
-    // to hold it (it used to suggest the 1 x 1 it had just refused).
+    // to hold it (never the size just refused).
     const wide: UvBounds = { uMin: 0, uMax: 4.638, vMin: 0, vMax: 1 };
     expect(() => decodeWashImage(pngOf(1, 1, () => 0), 'dot.png', { uvBounds: wide })).toThrow(/: draw the map over the garment's uv range, e\.g\. 32 x 7$/);
     expect(() => decodeWashImage(pngOf(10, 300, () => 0), 'tall.png', { uvBounds: wide })).toThrow(/e\.g\. 300 x 65$/);
